@@ -1,0 +1,1 @@
+# Benchmarks: run time against error, scaling, stress. Built, not run by ctest.

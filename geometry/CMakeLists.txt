@@ -1,0 +1,9 @@
+# Geometry: gmsh import, wall representation, free-surface reconstruction (CGAL).
+file(GLOB_RECURSE ISPG_GEOMETRY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(ISPG_GEOMETRY_SOURCES)
+  add_library(ispg_geometry ${ISPG_GEOMETRY_SOURCES})
+  target_link_libraries(ispg_geometry PUBLIC ispg_framework PRIVATE ispg_warnings CGAL::CGAL ispg_gmsh)
+else()
+  add_library(ispg_geometry INTERFACE)
+  target_link_libraries(ispg_geometry INTERFACE ispg_framework)
+endif()

@@ -1,0 +1,1 @@
+// The one explicit list of physics modules (filled in as modules land).

@@ -1,0 +1,1 @@
+# Command-line tests: the executable's own error messages and help output.
