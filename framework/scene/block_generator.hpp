@@ -1,0 +1,35 @@
+#pragma once
+// Particles for one scene block: a lattice filling a box, sphere or cylinder.
+//
+// Every rank generates the same points (deterministically, including the jitter), so
+// global ids are the same whatever the rank count; the caller keeps a slice and lets the
+// partitioner move particles to their owners.
+#include <Teuchos_ParameterList.hpp>
+
+#include <string>
+#include <vector>
+
+#include "framework/core/types.hpp"
+
+namespace ispg {
+
+struct GeneratedParticle {
+  Vec3 position;
+  double volume;
+  double spacing;
+};
+
+/// Declares the keys of one block (scene.blocks.<name>).
+void declare_block_parameters(Teuchos::ParameterList& block);
+
+/// Points of one validated block, in a fixed order.
+///  - box, placement "cells": one particle at the centre of each lattice cell; n_i =
+///    round(L_i / spacing) cells per axis, so the volumes tile the box exactly.
+///  - box, placement "nodes": the nodes of that lattice, faces included (what a mesh of
+///    8-node bricks converted to particles gives); each particle carries V / N.
+///  - sphere, cylinder: the cell-centred lattice points inside the shape (the lattice is
+///    centred on the shape's centre), volume spacing^3 each.
+std::vector<GeneratedParticle> generate_block(const Teuchos::ParameterList& block,
+                                              const std::string& name);
+
+}  // namespace ispg
