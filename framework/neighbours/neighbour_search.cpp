@@ -1,0 +1,166 @@
+#include "framework/neighbours/neighbour_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/core/error.hpp"
+#include "framework/parallel/communicator.hpp"
+#include "framework/particles/particle_set.hpp"
+
+namespace ispg {
+
+namespace {
+
+std::string describe(const Vec3& x) {
+  std::ostringstream s;
+  s << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+  return s.str();
+}
+
+void check_support(const SearchSupport& support, const char* who) {
+  for (int d = 0; d < 3; ++d)
+    if (!(support.radius[d] > 0.0) || !std::isfinite(support.radius[d]))
+      throw Error(std::string(who) + ": support radius on axis " + std::to_string(d) + " is " +
+                  std::to_string(support.radius[d]) + "; it must be a finite positive length");
+}
+
+bool is_sphere(const SearchSupport& support) {
+  return support.shape == SupportShape::Ellipsoid && support.radius.x() == support.radius.y() &&
+         support.radius.x() == support.radius.z();
+}
+
+// The candidate loop, specialised per shape so that the membership test is inlined.
+// `inside(r)` decides membership of r = x_particle - x_point.
+template <class Inside>
+NeighbourList search(const CellList& cells, const Vec3* points, int num_points, Inside inside) {
+  NeighbourList list;
+  list.offsets.assign(1, 0);
+  list.offsets.reserve(static_cast<std::size_t>(num_points) + 1);
+  const auto& dims = cells.dims();
+  const auto& start = cells.cell_start();
+  const auto& index = cells.sorted_index();
+  const auto& position = cells.sorted_position();
+  for (int p = 0; p < num_points; ++p) {
+    const Vec3 q = points[p];
+    if (!q.allFinite())
+      throw Error("find_neighbours: evaluation point " + std::to_string(p) +
+                  " has a non-finite position " + describe(q));
+    const auto c = cells.cell_coords(q);
+    const int i0 = std::max(c[0] - 1, 0), i1 = std::min(c[0] + 1, dims[0] - 1);
+    const int j0 = std::max(c[1] - 1, 0), j1 = std::min(c[1] + 1, dims[1] - 1);
+    const int k0 = std::max(c[2] - 1, 0), k1 = std::min(c[2] + 1, dims[2] - 1);
+    const std::size_t row_begin = list.neighbours.size();
+    for (int k = k0; k <= k1; ++k) {
+      for (int j = j0; j <= j1; ++j) {
+        // Cells i0..i1 of this row are consecutive in x-fastest numbering.
+        const int s_begin = start[cells.linear_index(i0, j, k)];
+        const int s_end = start[cells.linear_index(i1, j, k) + 1];
+        for (int s = s_begin; s < s_end; ++s)
+          if (inside(position[s] - q)) list.neighbours.push_back(index[s]);
+      }
+    }
+    std::sort(list.neighbours.begin() + static_cast<std::ptrdiff_t>(row_begin), list.neighbours.end());
+    list.offsets.push_back(static_cast<int>(list.neighbours.size()));
+  }
+  return list;
+}
+
+}  // namespace
+
+bool SearchSupport::contains(const Vec3& r) const {
+  switch (shape) {
+    case SupportShape::Box:
+      return std::abs(r.x()) < radius.x() && std::abs(r.y()) < radius.y() &&
+             std::abs(r.z()) < radius.z();
+    case SupportShape::Ellipsoid:
+      // |r|^2 < a^2 for a sphere is exact for exactly representable distances, so a
+      // lattice point at exactly the radius is reliably excluded.
+      if (radius.x() == radius.y() && radius.x() == radius.z())
+        return r.squaredNorm() < radius.x() * radius.x();
+      return r.cwiseQuotient(radius).squaredNorm() < 1.0;
+  }
+  return false;
+}
+
+NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
+                              const SearchSupport& support) {
+  check_support(support, "find_neighbours");
+  for (int d = 0; d < 3; ++d)
+    if (cells.cell_edge()[d] < support.radius[d])
+      throw Error("find_neighbours: the cell edge on axis " + std::to_string(d) + " (" +
+                  std::to_string(cells.cell_edge()[d]) + ") is shorter than the support radius (" +
+                  std::to_string(support.radius[d]) +
+                  "); build the CellList with edges >= the support radius");
+  if (support.shape == SupportShape::Box) {
+    const Vec3 a = support.radius;
+    return search(cells, points, num_points, [a](const Vec3& r) {
+      return std::abs(r.x()) < a.x() && std::abs(r.y()) < a.y() && std::abs(r.z()) < a.z();
+    });
+  }
+  if (is_sphere(support)) {
+    const double a2 = support.radius.x() * support.radius.x();
+    return search(cells, points, num_points, [a2](const Vec3& r) { return r.squaredNorm() < a2; });
+  }
+  const SearchSupport s = support;
+  return search(cells, points, num_points, [s](const Vec3& r) { return s.contains(r); });
+}
+
+NeighbourList find_neighbours(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,
+                              const SearchSupport& support) {
+  check_support(support, "find_neighbours");
+  const CellList cells(particles.data(), static_cast<int>(particles.size()), support.radius);
+  return find_neighbours(cells, points.data(), static_cast<int>(points.size()), support);
+}
+
+NeighbourSearch::NeighbourSearch(const SearchSupport& support, double skin)
+    : support_(support), skin_(skin) {
+  check_support(support, "NeighbourSearch");
+  if (!(skin >= 0.0) || !std::isfinite(skin))
+    throw Error("NeighbourSearch: skin is " + std::to_string(skin) +
+                "; it must be a finite fraction >= 0 of the support (typically 0.1-0.3)");
+}
+
+const NeighbourList& NeighbourSearch::build(const ParticleSet& ps) {
+  const auto& x = ps.position();
+  const SearchSupport searched = search_support();
+  const CellList cells(x.data(), ps.num_local(), searched.radius);
+  list_ = find_neighbours(cells, x.data(), ps.num_owned(), searched);
+  built_positions_.assign(x.begin(), x.begin() + ps.num_owned());
+  built_ = true;
+  return list_;
+}
+
+NeighbourList NeighbourSearch::query(const ParticleSet& ps, const std::vector<Vec3>& points) const {
+  const auto& x = ps.position();
+  const SearchSupport searched = search_support();
+  const CellList cells(x.data(), ps.num_local(), searched.radius);
+  return find_neighbours(cells, points.data(), static_cast<int>(points.size()), searched);
+}
+
+bool NeighbourSearch::needs_rebuild(const ParticleSet& ps) const {
+  if (!built_ || static_cast<int>(built_positions_.size()) != ps.num_owned()) return true;
+  // Two particles approach each other by at most twice the largest displacement, so
+  // the list stays complete while every displacement is within half the skin.
+  const Vec3 allowed = support_.radius * (0.5 * skin_);
+  const auto& x = ps.position();
+  for (int i = 0; i < ps.num_owned(); ++i) {
+    const Vec3 moved = (x[i] - built_positions_[i]).cwiseAbs();
+    // Comparisons are written so that a NaN displacement also asks for a rebuild.
+    if (skin_ == 0.0) {
+      if (!(moved.squaredNorm() == 0.0)) return true;
+    } else if (support_.shape == SupportShape::Ellipsoid) {
+      // |r ./ a| is a norm, so it changes by at most |displacement ./ a| per particle.
+      if (!(moved.cwiseQuotient(allowed).squaredNorm() <= 1.0)) return true;
+    } else if (!(moved.array() <= allowed.array()).all()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool NeighbourSearch::needs_rebuild(const ParticleSet& ps, const Communicator& comm) const {
+  return comm.any(needs_rebuild(ps));
+}
+
+}  // namespace ispg
