@@ -1,0 +1,253 @@
+#include "framework/shape/mls_shape_functions.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "framework/core/error.hpp"
+#include "framework/kernels/kernel_dispatch.hpp"
+#include "framework/shape/polynomial_basis.hpp"
+
+namespace ispg {
+
+namespace {
+
+/// Everything a row computation reads; bundled to keep the template signatures short.
+struct MlsInput {
+  const std::vector<Vec3>& node_positions;
+  const std::vector<Vec3>& node_support;
+  const std::vector<Vec3>& eval_points;
+  const NeighbourList& candidates;
+  const std::vector<GlobalId>* eval_ids;
+  double min_reciprocal_condition;
+  Basis basis;
+};
+
+[[noreturn]] void throw_degenerate_neighbourhood(const MlsInput& in, int p, int nodes_in_support,
+                                                 double reciprocal_condition) {
+  const Vec3& x = in.eval_points[p];
+  const int terms = basis_size(in.basis);
+  std::ostringstream message;
+  message.precision(6);
+  message << "MLS shape functions: the moment matrix at evaluation point " << p;
+  if (in.eval_ids) message << " (global id " << (*in.eval_ids)[p] << ")";
+  message << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ") ";
+  if (nodes_in_support < terms) {
+    message << "is singular: only " << nodes_in_support << " node(s) lie in its support, fewer than the "
+            << terms << " terms of the " << basis_name(in.basis) << " basis. ";
+  } else {
+    message << "is singular or ill-conditioned: " << nodes_in_support << " nodes lie in its support for the "
+            << terms << " terms of the " << basis_name(in.basis)
+            << " basis, but they lie too close to a plane or a line (for the quadratic basis also a "
+               "quadric surface) to fit it, as in a single layer of particles; reciprocal condition estimate "
+            << reciprocal_condition << " < " << in.min_reciprocal_condition << ". ";
+  }
+  message << "Increase the dilation parameter (DX, DY, DZ: support radius = dilation * particle spacing; "
+             "1.4-1.8 is usual for the linear basis, about 2.2-2.5 for the quadratic basis), or check "
+             "whether the point is isolated from the particles.";
+  throw Error(message.str());
+}
+
+/// Per-support-node data kept between the passes of one evaluation point. Sized once per
+/// compute() call to the longest candidate row.
+template <int N>
+struct SupportScratch {
+  using BasisVector = Eigen::Matrix<double, N, 1>;
+  std::vector<BasisVector, Eigen::aligned_allocator<BasisVector>> p;  // basis at the node
+  std::vector<Vec3> offset;                                           // x_J - x
+  std::vector<double> w;                                              // kernel value
+  std::vector<Vec3> dw;                                               // kernel gradient
+  std::vector<Mat3> d2w;                                              // kernel Hessian
+  std::vector<double> c0;                                             // g . p_J
+  std::vector<int> entry;                                             // table entry k
+
+  void reserve(int n, int order) {
+    p.resize(n);
+    offset.resize(n);
+    w.resize(n);
+    c0.resize(n);
+    entry.resize(n);
+    if (order >= 1) dw.resize(n);
+    if (order >= 2) d2w.resize(n);
+  }
+};
+
+template <Basis B, int Order, class KernelEvaluator>
+void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFunctionTable& out) {
+  using Poly = PolynomialBasis<B>;
+  constexpr int N = Poly::kSize;
+  using BasisVector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  int longest_row = 0;
+  for (int p = 0; p < in.candidates.num_points(); ++p) longest_row = std::max(longest_row, in.candidates.count(p));
+  SupportScratch<N> s;
+  s.reserve(longest_row, Order);
+
+  const Eigen::Matrix<double, N, 3> dp_dxi = Poly::first_derivatives_at_origin();
+  const Eigen::Matrix<double, N, 6> d2p_dxi2 = Poly::second_derivatives_at_origin();
+  const BasisVector p_at_origin = BasisVector::Unit(0);
+  const int num_nodes = static_cast<int>(in.node_positions.size());
+  Eigen::LLT<Matrix> cholesky;
+
+  for (int p = 0; p < in.candidates.num_points(); ++p) {
+    const Vec3 x = in.eval_points[p];
+    // Pass 1: kernel values and derivatives of the nodes whose support contains x.
+    int m = 0;
+    double h = 0.0;
+    for (int k = in.candidates.begin(p); k < in.candidates.end(p); ++k) {
+      const LocalIndex node = in.candidates.neighbours[k];
+      if (node < 0 || node >= num_nodes) {
+        throw Error("MLS shape functions: candidate node " + std::to_string(node) + " of evaluation point " +
+                    std::to_string(p) + " is not a local particle index (valid: 0.." +
+                    std::to_string(num_nodes - 1) + ")");
+      }
+      const Vec3 r = x - in.node_positions[node];
+      const Vec3& a = in.node_support[node];
+      if (!kernel.inside(r, a)) continue;
+      const KernelDerivatives d = kernel.template evaluate<Order>(r, a);
+      if (!(d.value > 0.0)) continue;
+      s.entry[m] = k;
+      s.offset[m] = -r;
+      s.w[m] = d.value;
+      if constexpr (Order >= 1) s.dw[m] = d.gradient;
+      if constexpr (Order >= 2) s.d2w[m] = d.hessian;
+      h = std::max(h, r.cwiseAbs().maxCoeff());
+      ++m;
+    }
+    if (m < N || !(h > 0.0)) throw_degenerate_neighbourhood(in, p, m, 0.0);
+
+    // Pass 2: moment matrix M = sum w p p^T in the basis p((x_J - x) / h).
+    const double inv_h = 1.0 / h;
+    Matrix moment = Matrix::Zero();
+    for (int j = 0; j < m; ++j) {
+      s.p[j] = Poly::evaluate(s.offset[j] * inv_h);
+      moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
+    }
+    cholesky.compute(moment);
+    const double rcond = cholesky.info() == Eigen::Success ? cholesky.rcond() : 0.0;
+    if (!(rcond >= in.min_reciprocal_condition)) throw_degenerate_neighbourhood(in, p, m, rcond);
+
+    const BasisVector g = cholesky.solve(p_at_origin);
+    for (int j = 0; j < m; ++j) s.c0[j] = s.p[j].dot(g);
+
+    // Pass 3: g_i = M^{-1} (p_i - M_i g), M_i g = sum w_J,i (p_J . g) p_J.
+    Eigen::Matrix<double, N, 3> g1;
+    Eigen::Matrix<double, N, 6> g2;
+    if constexpr (Order >= 1) {
+      Eigen::Matrix<double, N, 3> rhs = dp_dxi * inv_h;
+      for (int j = 0; j < m; ++j) rhs.noalias() -= s.p[j] * (s.c0[j] * s.dw[j]).transpose();
+      g1 = cholesky.solve(rhs);
+    }
+    // Pass 4: g_ij = M^{-1} (p_ij - M_i g_j - M_j g_i - M_ij g).
+    if constexpr (Order >= 2) {
+      Eigen::Matrix<double, N, 6> rhs = d2p_dxi2 * (inv_h * inv_h);
+      for (int j = 0; j < m; ++j) {
+        const Eigen::RowVector3d c = s.p[j].transpose() * g1;
+        const Vec3& dw = s.dw[j];
+        const Mat3& d2w = s.d2w[j];
+        Eigen::Matrix<double, 1, 6> coeff;
+        for (int q = 0; q < 6; ++q) {
+          const int a = kHessianPairs[q][0], b = kHessianPairs[q][1];
+          coeff[q] = dw[a] * c[b] + dw[b] * c[a] + d2w(a, b) * s.c0[j];
+        }
+        rhs.noalias() -= s.p[j] * coeff;
+      }
+      g2 = cholesky.solve(rhs);
+    }
+
+    // Pass 5: the shape functions and their derivatives.
+    for (int j = 0; j < m; ++j) {
+      const int k = s.entry[j];
+      const double w = s.w[j];
+      const double c0 = s.c0[j];
+      out.value[k] = c0 * w;
+      if constexpr (Order >= 1) {
+        const Vec3 c = (s.p[j].transpose() * g1).transpose();
+        out.gradient[k] = w * c + c0 * s.dw[j];
+        if constexpr (Order >= 2) {
+          const Eigen::Matrix<double, 1, 6> cc = s.p[j].transpose() * g2;
+          Mat3 hess = c0 * s.d2w[j] + c * s.dw[j].transpose() + s.dw[j] * c.transpose();
+          for (int q = 0; q < 6; ++q) {
+            const int a = kHessianPairs[q][0], b = kHessianPairs[q][1];
+            hess(a, b) += w * cc[q];
+            if (a != b) hess(b, a) += w * cc[q];
+          }
+          out.hessian[k] = hess;
+        }
+      }
+    }
+  }
+}
+
+template <class KernelEvaluator>
+void compute_with_kernel(const KernelEvaluator& kernel, int order, const MlsInput& in, ShapeFunctionTable& out) {
+  const bool linear = in.basis == Basis::Linear;
+  switch (order) {
+    case 0:
+      return linear ? compute_rows<Basis::Linear, 0>(kernel, in, out)
+                    : compute_rows<Basis::Quadratic, 0>(kernel, in, out);
+    case 1:
+      return linear ? compute_rows<Basis::Linear, 1>(kernel, in, out)
+                    : compute_rows<Basis::Quadratic, 1>(kernel, in, out);
+    default:
+      return linear ? compute_rows<Basis::Linear, 2>(kernel, in, out)
+                    : compute_rows<Basis::Quadratic, 2>(kernel, in, out);
+  }
+}
+
+}  // namespace
+
+MlsShapeFunctions::MlsShapeFunctions(const Kernel& kernel, ShapeFunctionSettings settings)
+    : kernel_(kernel), settings_(settings) {
+  check_derivative_order(settings_.derivative_order, "MLS shape functions");
+  if (!(settings_.min_reciprocal_condition >= 0.0 && settings_.min_reciprocal_condition < 1.0)) {
+    throw Error("MLS shape functions: min_reciprocal_condition = " +
+                std::to_string(settings_.min_reciprocal_condition) + " must lie in [0, 1) (default 1e-10)");
+  }
+}
+
+void MlsShapeFunctions::compute(const std::vector<Vec3>& node_positions, const std::vector<Vec3>& node_support,
+                                const std::vector<Vec3>& eval_points, const NeighbourList& candidates,
+                                ShapeFunctionTable& out, const std::vector<GlobalId>* eval_ids) const {
+  if (node_support.size() != node_positions.size()) {
+    throw Error("MLS shape functions: " + std::to_string(node_support.size()) + " support radii for " +
+                std::to_string(node_positions.size()) + " nodes; give one (a_x, a_y, a_z) per node");
+  }
+  if (candidates.num_points() != static_cast<int>(eval_points.size())) {
+    throw Error("MLS shape functions: the candidate list has " + std::to_string(candidates.num_points()) +
+                " rows for " + std::to_string(eval_points.size()) + " evaluation points; it needs one per point");
+  }
+  if (eval_ids && eval_ids->size() != eval_points.size()) {
+    throw Error("MLS shape functions: " + std::to_string(eval_ids->size()) + " global ids for " +
+                std::to_string(eval_points.size()) + " evaluation points");
+  }
+  for (std::size_t j = 0; j < node_support.size(); ++j) {
+    if (!(node_support[j].minCoeff() > 0.0)) {
+      std::ostringstream message;
+      message << "MLS shape functions: node " << j << " has support radius (" << node_support[j].transpose()
+              << "); every component must be > 0 (dilation * particle spacing)";
+      throw Error(message.str());
+    }
+  }
+
+  const int order = settings_.derivative_order;
+  out.offsets = candidates.offsets;
+  out.nodes = candidates.neighbours;
+  out.order = order;
+  out.num_nodes = static_cast<int>(node_positions.size());
+  out.basis = settings_.basis;
+  const std::size_t entries = candidates.num_entries();
+  out.value.assign(entries, 0.0);
+  if (order >= 1) out.gradient.assign(entries, Vec3::Zero());
+  else out.gradient.clear();
+  if (order >= 2) out.hessian.assign(entries, Mat3::Zero());
+  else out.hessian.clear();
+
+  const MlsInput in{node_positions, node_support, eval_points, candidates,
+                    eval_ids,       settings_.min_reciprocal_condition, settings_.basis};
+  dispatch_kernel(kernel_, [&](const auto& evaluator) { compute_with_kernel(evaluator, order, in, out); });
+}
+
+}  // namespace ispg

@@ -1,0 +1,61 @@
+#pragma once
+// Moving-least-squares (reproducing kernel) shape functions, Eq. (14) of the paper
+// (Belytschko, Lu & Gu 1994, element-free Galerkin):
+//
+//   Psi_J(x) = p(x)^T M(x)^{-1} p(x_J) w(x - x_J, a_J),   M(x) = sum_J w(x - x_J, a_J) p(x_J) p(x_J)^T.
+//
+// The basis is shifted and scaled to the evaluation point, p((y - x_eval) / h) with h the
+// largest node offset in the support, which keeps M of order one whatever the particle
+// spacing. The shape functions do not depend on that choice (a fixed invertible change of
+// basis), so derivatives are those of the full MLS function, derivatives of M included:
+//   M g = p,  M g_i = p_i - M_i g,  M g_ij = p_ij - M_i g_j - M_j g_i - M_ij g,
+//   Psi_J = (g.p_J) w_J,  Psi_J,i = (g_i.p_J) w_J + (g.p_J) w_J,i,  ...
+// (Belytschko et al. 1996, "Meshless methods: an overview"). Hence the linear basis
+// reproduces linear fields and their gradients exactly, and the quadratic basis quadratic
+// fields with gradients and Hessians.
+//
+// Each evaluation point is one small dense Cholesky solve with fixed-size Eigen matrices
+// (4x4 or 10x10); nothing is allocated per point.
+#include <vector>
+
+#include "framework/core/types.hpp"
+#include "framework/kernels/kernel.hpp"
+#include "framework/neighbours/neighbour_list.hpp"
+#include "framework/shape/basis.hpp"
+#include "framework/shape/shape_function_table.hpp"
+
+namespace ispg {
+
+struct ShapeFunctionSettings {
+  Basis basis = Basis::Linear;
+  int derivative_order = 1;  ///< 0: values, 1: + gradients, 2: + Hessians
+  /// Smallest accepted estimate of the reciprocal 1-norm condition number of the moment
+  /// matrix in the scaled basis; below it the point's neighbourhood is degenerate.
+  double min_reciprocal_condition = 1e-10;
+};
+
+class MlsShapeFunctions {
+ public:
+  /// Keeps a reference to `kernel`, which must outlive this object.
+  MlsShapeFunctions(const Kernel& kernel, ShapeFunctionSettings settings);
+
+  const ShapeFunctionSettings& settings() const { return settings_; }
+  const Kernel& kernel() const { return kernel_; }
+
+  /// node_positions, node_support: every local particle (owned and ghost) that can be a
+  /// node; node_support[J] is the support radius per axis of node J.
+  /// eval_points: where to evaluate (for nodal integration the particle positions).
+  /// candidates: row p lists candidate nodes of eval point p; nodes outside their support
+  /// get zero entries and are kept.
+  /// eval_ids (optional): global ids of the evaluation points, for error messages.
+  /// Throws ispg::Error when a moment matrix is singular or ill-conditioned.
+  void compute(const std::vector<Vec3>& node_positions, const std::vector<Vec3>& node_support,
+               const std::vector<Vec3>& eval_points, const NeighbourList& candidates, ShapeFunctionTable& out,
+               const std::vector<GlobalId>* eval_ids = nullptr) const;
+
+ private:
+  const Kernel& kernel_;
+  ShapeFunctionSettings settings_;
+};
+
+}  // namespace ispg
