@@ -11,6 +11,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A problem in the user's input (case file, command line, geometry file), found
+/// identically on every rank before any parallel work.
+class InputError : public Error {
+ public:
+  explicit InputError(const std::string& what) : Error(what) {}
+};
+
 /// Thrown when a run becomes numerically unstable (NaN, blow-up); the time loop saves
 /// the last good state before it reports this.
 class InstabilityError : public Error {

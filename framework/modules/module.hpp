@@ -55,11 +55,11 @@ struct ModuleFactory {
   std::unique_ptr<Module> (*create)(const Teuchos::ParameterList& params, Simulation& sim);
 };
 
-/// Every module built into this executable, in registration order. Defined by the
-/// physics library (physics/registry.cpp): one line per module.
-const std::vector<ModuleFactory>& module_registry();
+/// The modules a program can construct, in registration order. The `ispg` program uses
+/// the physics library's list (physics/registry.hpp); tests may add modules of their own.
+using ModuleRegistry = std::vector<ModuleFactory>;
 /// The registry entry of that name, or nullptr.
-const ModuleFactory* find_module(const std::string& name);
+const ModuleFactory* find_module(const ModuleRegistry& registry, const std::string& name);
 
 /// Helper for registry lines: creates a module of type M from its parameters.
 template <class M>

@@ -2,8 +2,8 @@
 
 namespace ispg {
 
-const ModuleFactory* find_module(const std::string& name) {
-  for (const auto& m : module_registry())
+const ModuleFactory* find_module(const ModuleRegistry& registry, const std::string& name) {
+  for (const auto& m : registry)
     if (m.name == name) return &m;
   return nullptr;
 }

@@ -31,8 +31,7 @@ std::string nest(const std::string& yaml) {
     if (line.find_first_not_of(" \t") != std::string::npos && line[line.find_first_not_of(" \t")] != '#')
       any = true;
   }
-  if (!any) out << "  {}\n";
-  return out.str();
+  return any ? out.str() : std::string();
 }
 
 std::string fix_line_numbers(const std::string& message) {
@@ -56,19 +55,21 @@ std::string fix_line_numbers(const std::string& message) {
 }  // namespace
 
 Teuchos::ParameterList read_case_string(const std::string& yaml, const std::string& name) {
+  const std::string nested = nest(yaml);
+  if (nested.empty()) return Teuchos::ParameterList(name);  // only comments: all defaults
   try {
-    auto pl = Teuchos::getParametersFromYamlString(nest(yaml));
+    auto pl = Teuchos::getParametersFromYamlString(nested);
     Teuchos::ParameterList out(*pl);
     out.setName(name);
     return out;
   } catch (const std::exception& e) {
-    throw Error(name + ": not valid YAML: " + fix_line_numbers(e.what()));
+    throw InputError(name + ": not valid YAML: " + fix_line_numbers(e.what()));
   }
 }
 
 Teuchos::ParameterList read_case_file(const std::string& path) {
   std::ifstream f(path);
-  if (!f) throw Error("cannot open case file '" + path + "'");
+  if (!f) throw InputError("cannot open case file '" + path + "'");
   std::stringstream text;
   text << f.rdbuf();
   return read_case_string(text.str(), path);
@@ -106,13 +107,13 @@ double to_real(const std::string& key, const std::string& v) {
     if (used == v.size()) return x;
   } catch (const std::exception&) {
   }
-  throw Error("--set " + key + "=" + v + ": '" + v + "' is not a real number");
+  throw InputError("--set " + key + "=" + v + ": '" + v + "' is not a real number");
 }
 
 bool to_bool(const std::string& key, const std::string& v) {
   if (v == "true" || v == "1" || v == "yes") return true;
   if (v == "false" || v == "0" || v == "no") return false;
-  throw Error("--set " + key + "=" + v + ": '" + v + "' is not a boolean (true or false)");
+  throw InputError("--set " + key + "=" + v + ": '" + v + "' is not a boolean (true or false)");
 }
 
 void set_guessed(Teuchos::ParameterList& target, const std::string& leaf, const std::string& value) {
@@ -138,7 +139,7 @@ void apply_overrides(Teuchos::ParameterList& input, const Teuchos::ParameterList
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw Error("--set '" + o + "': expected key.path=value, e.g. --set time.end_time=0.5");
+      throw InputError("--set '" + o + "': expected key.path=value, e.g. --set time.end_time=0.5");
     const std::string key = o.substr(0, eq), value = o.substr(eq + 1);
     const auto parts = split(key, '.');
     Teuchos::ParameterList* in = &input;
@@ -149,7 +150,7 @@ void apply_overrides(Teuchos::ParameterList& input, const Teuchos::ParameterList
       const auto* e = va->getEntryPtr(parts[i]);
       walked += (i ? "." : "") + parts[i];
       if (!e || !e->isList())
-        throw Error("--set " + key + ": '" + walked + "' is not a section of the case");
+        throw InputError("--set " + key + ": '" + walked + "' is not a section of the case");
       const auto kind = spec_of(*e).kind;
       in = &in->sublist(parts[i]);
       va = &Teuchos::getValue<Teuchos::ParameterList>(*e);
@@ -163,7 +164,7 @@ void apply_overrides(Teuchos::ParameterList& input, const Teuchos::ParameterList
       }
       if (kind == Kind::NamedSections) {
         if (++i + 1 >= parts.size())
-          throw Error("--set " + key + ": name a key inside '" + walked + "." + parts[i] + "'");
+          throw InputError("--set " + key + ": name a key inside '" + walked + "." + parts[i] + "'");
         walked += "." + parts[i];
         in = &in->sublist(parts[i]);
         va = &va->sublist(kTemplateName);
@@ -176,14 +177,14 @@ void apply_overrides(Teuchos::ParameterList& input, const Teuchos::ParameterList
         std::string names;
         for (auto it = va->begin(); it != va->end(); ++it)
           if (va->name(it) != kTemplateName) names += (names.empty() ? "" : ", ") + va->name(it);
-        throw Error("--set " + key + ": unknown key '" + leaf + "'; valid keys here: " + names);
+        throw InputError("--set " + key + ": unknown key '" + leaf + "'; valid keys here: " + names);
       }
       const auto s = spec_of(*e);
       switch (s.kind) {
         case Kind::Real: in->set(leaf, to_real(key, value)); break;
         case Kind::Integer: {
           const double x = to_real(key, value);
-          if (x != static_cast<int>(x)) throw Error("--set " + key + "=" + value + ": not an integer");
+          if (x != static_cast<int>(x)) throw InputError("--set " + key + "=" + value + ": not an integer");
           in->set(leaf, static_cast<int>(x));
           break;
         }

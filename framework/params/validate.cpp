@@ -93,7 +93,7 @@ class Validator {
       << problems_.size() << (problems_.size() == 1 ? " problem" : " problems") << " in the case";
     for (const auto& p : problems_) s << "\n  - " << p;
     s << "\n(`ispg describe` lists every valid key with its type, default and range)";
-    throw Error(s.str());
+    throw InputError(s.str());
   }
 
  private:
