@@ -1,0 +1,7 @@
+#include "framework/quadrature/quadrature.hpp"
+
+namespace ispg {
+
+Quadrature::~Quadrature() = default;
+
+}  // namespace ispg
