@@ -1,0 +1,374 @@
+#include "framework/linalg/distributed_matrix.hpp"
+
+#include <Teuchos_DefaultMpiComm.hpp>
+#include <Tpetra_CrsGraph.hpp>
+#include <Tpetra_Export.hpp>
+#include <Tpetra_Vector.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "framework/core/error.hpp"
+#include "framework/linalg/tpetra_backend.hpp"
+
+// Why owned + overlapping row maps with one Export(ADD), and not Tpetra's nonlocal insertion
+// (sumIntoGlobalValues on a row the rank does not own, then globalAssemble()):
+//  - the overlapping graph, the owned graph and the Export plan are built once in
+//    end_pattern() and reused by every refill; globalAssemble() builds a new nonlocal map,
+//    matrix and Export (all collective, with a directory lookup) on every fill;
+//  - add() stays purely local and can check each entry against the overlapping graph, so
+//    "entry not in the pattern" is reported where it happens (row and column id);
+//  - with a static graph, globalAssemble() silently ignores (row, column) pairs that are not
+//    in the graph (Tpetra 13.2 documentation of sumIntoGlobalValues); here they are errors;
+//  - the ids that have no owner are found once, collectively, in end_pattern(), and reported
+//    on every rank instead of hanging or silently dropping contributions.
+// The cost is one overlapping copy of the values, i.e. the owned rows are copied once per
+// end_fill() ("same" ids of the Export: the overlap map lists the owned ids first, in the
+// same order, so that copy is a contiguous local copy and only shared rows are sent).
+
+namespace ispg {
+
+namespace {
+
+using linalg_detail::TpetraGraph;
+using linalg_detail::TpetraGO;
+using linalg_detail::TpetraLO;
+using linalg_detail::TpetraMap;
+using linalg_detail::TpetraMatrix;
+using TpetraExport = Tpetra::Export<>;
+
+std::atomic<std::uint64_t> next_graph_version{1};
+
+const auto kInvalidLO = Teuchos::OrdinalTraits<TpetraLO>::invalid();
+
+Teuchos::RCP<const TpetraMap> make_map(const std::vector<GlobalId>& ids,
+                                       const Teuchos::RCP<const Teuchos::Comm<int>>& comm) {
+  const auto global_count = Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid();
+  const Teuchos::ArrayView<const TpetraGO> view(ids.data(), static_cast<int>(ids.size()));
+  // Index base 0: every id is checked to be >= 0 in the constructor.
+  return Teuchos::rcp(new TpetraMap(global_count, view, 0, comm));
+}
+
+void sort_unique(std::vector<GlobalId>& ids) {
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+}
+
+/// Throws the same ispg::Error on every rank if any rank has a message (collective), so a
+/// bad id found on one rank cannot leave the others waiting in the next collective call.
+void throw_if_any_rank_failed(MPI_Comm comm, const std::string& local_message) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const int mine = local_message.empty() ? size : rank;
+  int first_failing = size;
+  MPI_Allreduce(&mine, &first_failing, 1, MPI_INT, MPI_MIN, comm);
+  if (first_failing == size) return;
+  int length = static_cast<int>(local_message.size());
+  MPI_Bcast(&length, 1, MPI_INT, first_failing, comm);
+  std::string message = local_message;
+  message.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(message.data(), length, MPI_CHAR, first_failing, comm);
+  throw Error("DistributedMatrix (rank " + std::to_string(first_failing) + "): " + message);
+}
+
+}  // namespace
+
+struct DistributedMatrix::Impl {
+  enum class State { no_pattern, building_pattern, filling, complete };
+
+  MPI_Comm comm = MPI_COMM_NULL;
+  Teuchos::RCP<const Teuchos::Comm<int>> teuchos_comm;
+  std::vector<GlobalId> owned_rows;
+  Teuchos::RCP<const TpetraMap> owned_map;
+
+  // Pattern being declared (begin_pattern .. end_pattern). Owned rows are indexed by their
+  // local index; rows owned elsewhere by id.
+  std::vector<std::vector<GlobalId>> owned_pattern;
+  std::unordered_map<GlobalId, std::vector<GlobalId>> shared_pattern;
+
+  // Built by end_pattern(): the overlapping matrix every rank sums into, the owned matrix
+  // the solvers see, and the plan that adds the first into the second.
+  Teuchos::RCP<const TpetraMap> overlap_map;
+  Teuchos::RCP<TpetraMatrix> overlap_matrix;
+  Teuchos::RCP<TpetraMatrix> owned_matrix;
+  Teuchos::RCP<const TpetraExport> exporter;
+
+  State state = State::no_pattern;
+  std::uint64_t graph_version = 0;
+
+  void require(State wanted, const char* operation) const {
+    if (state == wanted) return;
+    static const char* names[] = {"no pattern (call begin_pattern/add_pattern/end_pattern)",
+                                  "declaring the pattern (call end_pattern first)",
+                                  "filling values (call end_fill first)",
+                                  "complete (call zero() before adding values again)"};
+    throw Error(std::string("DistributedMatrix::") + operation + ": not allowed while the matrix is " +
+                names[static_cast<int>(state)]);
+  }
+
+  void build_graph();
+  std::string check_that_every_id_has_an_owner() const;
+  std::string describe_missing_entry(GlobalId row, const GlobalId* cols, int n) const;
+};
+
+DistributedMatrix::DistributedMatrix(MPI_Comm comm, const std::vector<GlobalId>& owned_rows)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->comm = comm;
+  impl_->teuchos_comm = Teuchos::rcp(new Teuchos::MpiComm<int>(comm));
+  impl_->owned_rows = owned_rows;
+
+  std::string problem;
+  std::unordered_set<GlobalId> seen;
+  seen.reserve(owned_rows.size());
+  for (std::size_t i = 0; i < owned_rows.size() && problem.empty(); ++i) {
+    if (owned_rows[i] < 0) {
+      problem = "owned row " + std::to_string(i) + " has id " + std::to_string(owned_rows[i]) +
+                "; global ids must be >= 0";
+    } else if (!seen.insert(owned_rows[i]).second) {
+      problem = "id " + std::to_string(owned_rows[i]) + " appears twice in the owned rows (entry " +
+                std::to_string(i) + "); each owned id must be listed once";
+    }
+  }
+  throw_if_any_rank_failed(comm, problem);
+  impl_->owned_map = make_map(owned_rows, impl_->teuchos_comm);
+  // One owner per id: Tpetra's uniqueness test is collective (a directory lookup), done once.
+  if (!impl_->owned_map->isOneToOne()) {
+    throw Error("DistributedMatrix: some global id is owned by more than one rank; "
+                "each particle id must be owned by exactly one rank");
+  }
+}
+
+DistributedMatrix::~DistributedMatrix() = default;
+DistributedMatrix::DistributedMatrix(DistributedMatrix&&) noexcept = default;
+DistributedMatrix& DistributedMatrix::operator=(DistributedMatrix&&) noexcept = default;
+
+void DistributedMatrix::begin_pattern() {
+  Impl& m = *impl_;
+  m.owned_pattern.assign(m.owned_rows.size(), {});
+  m.shared_pattern.clear();
+  m.overlap_map = Teuchos::null;
+  m.overlap_matrix = Teuchos::null;
+  m.owned_matrix = Teuchos::null;
+  m.exporter = Teuchos::null;
+  m.state = Impl::State::building_pattern;
+}
+
+void DistributedMatrix::add_pattern(GlobalId row, const GlobalId* cols, int n) {
+  Impl& m = *impl_;
+  m.require(Impl::State::building_pattern, "add_pattern");
+  const TpetraLO local = m.owned_map->getLocalElement(row);
+  std::vector<GlobalId>& target =
+      local != kInvalidLO ? m.owned_pattern[static_cast<std::size_t>(local)] : m.shared_pattern[row];
+  target.insert(target.end(), cols, cols + n);
+}
+
+std::string DistributedMatrix::Impl::check_that_every_id_has_an_owner() const {
+  // Ids this rank refers to but does not own: rows it contributes to and columns.
+  std::vector<GlobalId> foreign;
+  for (const auto& [row, cols] : shared_pattern) {
+    foreign.push_back(row);
+    for (GlobalId c : cols)
+      if (!owned_map->isNodeGlobalElement(c)) foreign.push_back(c);
+  }
+  for (const auto& cols : owned_pattern)
+    for (GlobalId c : cols)
+      if (!owned_map->isNodeGlobalElement(c)) foreign.push_back(c);
+  sort_unique(foreign);
+  std::vector<int> owner(foreign.size(), -1);
+  // Collective on every rank, also those with nothing to look up.
+  owned_map->getRemoteIndexList(
+      Teuchos::ArrayView<const TpetraGO>(foreign.data(), static_cast<int>(foreign.size())),
+      Teuchos::ArrayView<int>(owner.data(), static_cast<int>(owner.size())));
+  std::unordered_set<GlobalId> orphans;
+  for (std::size_t i = 0; i < foreign.size(); ++i)
+    if (owner[i] < 0) orphans.insert(foreign[i]);
+  if (orphans.empty()) return {};
+
+  // Name the first offending entry, row first, so the caller can find the particle.
+  auto describe = [&](GlobalId row, const std::vector<GlobalId>& cols) -> std::string {
+    if (orphans.count(row))
+      return "row id " + std::to_string(row) + " received contributions but is owned by no rank";
+    for (GlobalId c : cols)
+      if (orphans.count(c))
+        return "column id " + std::to_string(c) + " in row " + std::to_string(row) +
+               " is owned by no rank";
+    return {};
+  };
+  for (std::size_t i = 0; i < owned_pattern.size(); ++i) {
+    std::string d = describe(owned_rows[i], owned_pattern[i]);
+    if (!d.empty()) return d + " (" + std::to_string(orphans.size()) + " such ids on this rank)";
+  }
+  for (const auto& [row, cols] : shared_pattern) {
+    std::string d = describe(row, cols);
+    if (!d.empty()) return d + " (" + std::to_string(orphans.size()) + " such ids on this rank)";
+  }
+  return "ids owned by no rank";
+}
+
+void DistributedMatrix::Impl::build_graph() {
+  for (auto& cols : owned_pattern) sort_unique(cols);
+  std::vector<GlobalId> shared_rows;
+  shared_rows.reserve(shared_pattern.size());
+  for (auto& [row, cols] : shared_pattern) {
+    sort_unique(cols);
+    shared_rows.push_back(row);
+  }
+  std::sort(shared_rows.begin(), shared_rows.end());
+
+  throw_if_any_rank_failed(comm, check_that_every_id_has_an_owner());
+
+  // Overlap map: the owned ids first, in the owned order, so that they are the Export's
+  // "same" ids (copied without packing); then the rows this rank contributes to but does not own.
+  std::vector<GlobalId> overlap_ids = owned_rows;
+  overlap_ids.insert(overlap_ids.end(), shared_rows.begin(), shared_rows.end());
+  overlap_map = make_map(overlap_ids, teuchos_comm);
+
+  std::vector<std::size_t> row_lengths;
+  row_lengths.reserve(overlap_ids.size());
+  for (const auto& cols : owned_pattern) row_lengths.push_back(cols.size());
+  for (GlobalId row : shared_rows) row_lengths.push_back(shared_pattern[row].size());
+  auto overlap_graph = Teuchos::rcp(new TpetraGraph(
+      overlap_map, Teuchos::ArrayView<const std::size_t>(row_lengths.data(),
+                                                         static_cast<int>(row_lengths.size()))));
+  auto insert_row = [&](GlobalId row, const std::vector<GlobalId>& cols) {
+    overlap_graph->insertGlobalIndices(row, static_cast<TpetraLO>(cols.size()), cols.data());
+  };
+  for (std::size_t i = 0; i < owned_rows.size(); ++i) insert_row(owned_rows[i], owned_pattern[i]);
+  for (GlobalId row : shared_rows) insert_row(row, shared_pattern[row]);
+  overlap_graph->fillComplete(owned_map, owned_map);
+
+  exporter = Teuchos::rcp(new TpetraExport(overlap_map, owned_map));
+  // The owned graph is the union of every rank's pattern for each owned row.
+  Teuchos::RCP<const TpetraGraph> const_overlap = overlap_graph;
+  Teuchos::RCP<TpetraGraph> owned_graph =
+      Tpetra::exportAndFillCompleteCrsGraph<TpetraGraph>(const_overlap, *exporter, owned_map, owned_map);
+
+  overlap_matrix = Teuchos::rcp(new TpetraMatrix(overlap_graph));
+  owned_matrix = Teuchos::rcp(new TpetraMatrix(owned_graph));
+
+  owned_pattern = {};
+  shared_pattern = {};
+}
+
+void DistributedMatrix::end_pattern() {
+  Impl& m = *impl_;
+  m.require(Impl::State::building_pattern, "end_pattern");
+  m.build_graph();
+  m.graph_version = next_graph_version.fetch_add(1);
+  m.state = Impl::State::filling;  // a matrix built on a graph starts zeroed and fill-active
+}
+
+void DistributedMatrix::zero() {
+  Impl& m = *impl_;
+  if (m.state == Impl::State::no_pattern || m.state == Impl::State::building_pattern)
+    m.require(Impl::State::filling, "zero");
+  if (m.state == Impl::State::complete) m.overlap_matrix->resumeFill();
+  m.overlap_matrix->setAllToScalar(0.0);
+  m.state = Impl::State::filling;
+}
+
+std::string DistributedMatrix::Impl::describe_missing_entry(GlobalId row, const GlobalId* cols,
+                                                           int n) const {
+  const TpetraLO local_row = overlap_map->getLocalElement(row);
+  const auto col_map = overlap_matrix->getColMap();
+  typename TpetraGraph::local_inds_host_view_type local_cols;
+  overlap_matrix->getCrsGraph()->getLocalRowView(local_row, local_cols);
+  for (int k = 0; k < n; ++k) {
+    const TpetraLO lc = col_map->getLocalElement(cols[k]);
+    bool found = false;
+    for (std::size_t j = 0; j < local_cols.extent(0) && !found; ++j) found = local_cols(j) == lc;
+    if (lc == kInvalidLO || !found)
+      return "entry (row " + std::to_string(row) + ", column " + std::to_string(cols[k]) +
+             ") is not in the pattern declared with add_pattern";
+  }
+  return "an entry of row " + std::to_string(row) + " is not in the pattern";
+}
+
+void DistributedMatrix::add(GlobalId row, const GlobalId* cols, const double* vals, int n) {
+  Impl& m = *impl_;
+  m.require(Impl::State::filling, "add");
+  if (m.overlap_map->getLocalElement(row) == kInvalidLO) {
+    throw Error("DistributedMatrix::add: row " + std::to_string(row) +
+                " was not declared on this rank with add_pattern (neither owned nor in the pattern)");
+  }
+  const TpetraLO summed = m.overlap_matrix->sumIntoGlobalValues(row, static_cast<TpetraLO>(n), vals, cols,
+                                                                /*atomic=*/false);
+  if (summed != static_cast<TpetraLO>(n))
+    throw Error("DistributedMatrix::add: " + m.describe_missing_entry(row, cols, n));
+}
+
+void DistributedMatrix::end_fill() {
+  Impl& m = *impl_;
+  m.require(Impl::State::filling, "end_fill");
+  m.overlap_matrix->fillComplete(m.owned_map, m.owned_map);
+  // Zeroing first makes the result independent of how the Export combines the "same" rows.
+  if (m.owned_matrix->isFillComplete()) m.owned_matrix->resumeFill();
+  m.owned_matrix->setAllToScalar(0.0);
+  m.owned_matrix->doExport(*m.overlap_matrix, *m.exporter, Tpetra::ADD);
+  m.owned_matrix->fillComplete(m.owned_map, m.owned_map);
+  m.state = Impl::State::complete;
+}
+
+std::vector<double> DistributedMatrix::apply(const std::vector<double>& x_owned) const {
+  const Impl& m = *impl_;
+  m.require(Impl::State::complete, "apply");
+  if (x_owned.size() != m.owned_rows.size()) {
+    throw Error("DistributedMatrix::apply: x has " + std::to_string(x_owned.size()) +
+                " entries; the matrix owns " + std::to_string(m.owned_rows.size()) + " rows on this rank");
+  }
+  auto x = linalg_detail::to_tpetra(m.owned_map, x_owned);
+  linalg_detail::TpetraMultiVector y(m.owned_map, 1);
+  m.owned_matrix->apply(*x, y);
+  std::vector<double> result;
+  linalg_detail::from_tpetra(y, result);
+  return result;
+}
+
+long long DistributedMatrix::global_rows() const {
+  return static_cast<long long>(impl_->owned_map->getGlobalNumElements());
+}
+
+long long DistributedMatrix::global_nonzeros() const {
+  const Impl& m = *impl_;
+  if (m.owned_matrix.is_null()) return 0;
+  return static_cast<long long>(m.owned_matrix->getCrsGraph()->getGlobalNumEntries());
+}
+
+int DistributedMatrix::owned_row_count() const { return static_cast<int>(impl_->owned_rows.size()); }
+const std::vector<GlobalId>& DistributedMatrix::owned_rows() const { return impl_->owned_rows; }
+MPI_Comm DistributedMatrix::comm() const { return impl_->comm; }
+bool DistributedMatrix::is_fill_complete() const { return impl_->state == Impl::State::complete; }
+std::uint64_t DistributedMatrix::graph_version() const { return impl_->graph_version; }
+
+namespace linalg_detail {
+
+Teuchos::RCP<TpetraMatrix> MatrixAccess::owned_matrix(const DistributedMatrix& matrix) {
+  matrix.impl_->require(DistributedMatrix::Impl::State::complete, "solve");
+  return matrix.impl_->owned_matrix;
+}
+
+Teuchos::RCP<const TpetraMap> MatrixAccess::owned_map(const DistributedMatrix& matrix) {
+  return matrix.impl_->owned_map;
+}
+
+Teuchos::RCP<TpetraMultiVector> to_tpetra(const Teuchos::RCP<const TpetraMap>& map,
+                                          const std::vector<double>& values) {
+  auto vector = Teuchos::rcp(new TpetraMultiVector(map, 1));
+  auto data = vector->getDataNonConst(0);
+  std::copy(values.begin(), values.end(), data.begin());
+  return vector;
+}
+
+void from_tpetra(const TpetraMultiVector& vector, std::vector<double>& values) {
+  auto data = vector.getData(0);
+  values.assign(data.begin(), data.end());
+}
+
+}  // namespace linalg_detail
+}  // namespace ispg

@@ -1,0 +1,86 @@
+#pragma once
+// A distributed sparse matrix over particles, assembled on a graph that is built once and
+// refilled many times. Rows and columns are particle global ids; each rank owns the rows of
+// its owned particles. Tpetra stays behind the pimpl: including this header costs nothing
+// (the Tpetra/Belos/MueLu headers take ~7 s and 0.5 GB per translation unit).
+//
+// Two assembly forms share one code path:
+//  (a) collocation rows: the owner of particle I adds row I with the global ids of its
+//      neighbours (owned or ghost) as columns;
+//  (b) Galerkin sums over quadrature points: the owner of point K adds w_K A(I,K) B(J,K)
+//      into rows I that may be owned by another rank. Such contributions are summed locally
+//      into an overlapping ("owned + shared") copy of the matrix and sent to the owners in
+//      end_fill() by one Export with ADD combine mode (the Nalu-Wind pattern).
+//
+// Life cycle:
+//   DistributedMatrix A(comm, owned_ids);
+//   A.begin_pattern(); A.add_pattern(row, cols, n) ...; A.end_pattern();   // collective
+//   repeat: A.zero(); A.add(row, cols, vals, n) ...; A.end_fill();          // end_fill collective
+// end_pattern() leaves the matrix zeroed and ready for add(), so the first zero() is optional.
+#include <mpi.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "framework/core/types.hpp"
+
+namespace ispg {
+
+namespace linalg_detail {
+struct MatrixAccess;  // framework/linalg/tpetra_backend.hpp: the solver's way to the Tpetra matrix
+}
+
+class DistributedMatrix {
+ public:
+  /// Row map = `owned_rows`, in this order: entry i of every owned vector (apply(), the
+  /// solver's b and x) belongs to owned_rows[i]. Ids need not be contiguous; each id must be
+  /// owned by exactly one rank (checked, collective).
+  DistributedMatrix(MPI_Comm comm, const std::vector<GlobalId>& owned_rows);
+  ~DistributedMatrix();
+  DistributedMatrix(DistributedMatrix&&) noexcept;
+  DistributedMatrix& operator=(DistributedMatrix&&) noexcept;
+  DistributedMatrix(const DistributedMatrix&) = delete;
+  DistributedMatrix& operator=(const DistributedMatrix&) = delete;
+
+  /// Starts a new sparsity pattern; discards the previous graph and values.
+  void begin_pattern();
+  /// Declares entries (row, cols[0..n)). `row` may be owned by another rank (Galerkin
+  /// form); repeated entries are merged.
+  void add_pattern(GlobalId row, const GlobalId* cols, int n);
+  /// Builds the graph (collective). Throws ispg::Error on every rank when a row or column
+  /// id is owned by no rank. Afterwards all values are zero and add() may be called.
+  void end_pattern();
+
+  /// Sets every value to zero and reopens the matrix for add(); keeps the graph.
+  void zero();
+  /// Sums vals[0..n) into (row, cols[k]). Entries must be in the pattern (ispg::Error
+  /// otherwise); `row` may be owned by another rank. Purely local: no communication.
+  void add(GlobalId row, const GlobalId* cols, const double* vals, int n);
+  /// Sends the contributions to rows owned elsewhere to their owners and completes the
+  /// matrix (collective). The matrix can then be applied and solved with.
+  void end_fill();
+
+  /// y = A x for owned entries (collective); x_owned and the result follow owned_rows().
+  std::vector<double> apply(const std::vector<double>& x_owned) const;
+
+  long long global_rows() const;
+  /// Stored entries of the assembled (owned) graph, summed over ranks.
+  long long global_nonzeros() const;
+  int owned_row_count() const;
+  const std::vector<GlobalId>& owned_rows() const;
+  MPI_Comm comm() const;
+  /// True between end_fill() and the next zero()/add()/begin_pattern().
+  bool is_fill_complete() const;
+  /// Changes whenever end_pattern() builds a new graph (unique over all matrices in the
+  /// process), so a solver can tell that the symbolic structure is unchanged and reuse
+  /// its preconditioner setup. 0 before the first pattern.
+  std::uint64_t graph_version() const;
+
+ private:
+  friend struct linalg_detail::MatrixAccess;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ispg
