@@ -8,8 +8,9 @@
 // numbered x-fastest, so the three cells (i-1..i+1, j, k) of one row of a 3x3x3 stencil
 // are one contiguous range of the sorted arrays.
 //
-// With cell edges >= the search radius per axis, every point within that radius of a
-// query point lies in the 27 cells around the query point's cell.
+// With cell edges e_d and a search radius a_d, every point within the radius of a query
+// point lies within ceil(a_d / e_d) cells of the query point's cell on axis d (the
+// 27 cells around it when e >= a).
 #include <array>
 #include <vector>
 
@@ -22,7 +23,8 @@ class CellList {
   /// Bins points [0, count) of `positions` into cells whose edge on axis d is at least
   /// min_cell_edge[d] (> 0). The grid spans the points' bounding box. Edges are enlarged
   /// when needed to keep the number of cells at most about 4*count + 64 (sparse or
-  /// widely spread clouds), which keeps the 27-cell stencil valid. Throws ispg::Error on
+  /// widely spread clouds); queries adapt their stencil to the actual cell_edge(), so
+  /// this never changes a result. Throws ispg::Error on
   /// a non-finite position or a non-positive edge.
   CellList(const Vec3* positions, int count, const Vec3& min_cell_edge);
 

@@ -1,6 +1,7 @@
 #include "framework/neighbours/neighbour_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -25,15 +26,36 @@ void check_support(const SearchSupport& support, const char* who) {
                   std::to_string(support.radius[d]) + "; it must be a finite positive length");
 }
 
+// Cells of edge radius/2 (a 5x5x5 stencil) test 15.6 r^3 of candidates instead of
+// 27 r^3, yet measured 10-30% slower than cells of edge r (benchmarks/neighbour_search.cpp):
+// the 25 shorter ranges cost more loop overhead than the saved distance tests.
+constexpr double kCellsPerRadius = 1.0;
+
 bool is_sphere(const SearchSupport& support) {
   return support.shape == SupportShape::Ellipsoid && support.radius.x() == support.radius.y() &&
          support.radius.x() == support.radius.z();
 }
 
+// How many cells the stencil reaches out on each axis so that it covers the radius.
+// CellList makes its edges a relative 1e-8 longer than asked for, so a list built with
+// edge = radius/m gives m here; the 1e-9 leaves room for the rounding of cell_coords()
+// (at most 3.5e-10 of a cell, see cell_list.cpp).
+std::array<int, 3> stencil_reach(const CellList& cells, const SearchSupport& support) {
+  std::array<int, 3> reach{};
+  for (int d = 0; d < 3; ++d)
+    reach[d] = std::max(1, static_cast<int>(std::ceil(support.radius[d] / cells.cell_edge()[d] * (1.0 + 1e-9))));
+  return reach;
+}
+
 // The candidate loop, specialised per shape so that the membership test is inlined.
-// `inside(r)` decides membership of r = x_particle - x_point.
+// `inside(r)` decides membership of r = x_particle - x_point. Candidates are written
+// without a branch (the test result advances the write position), because with about
+// one candidate in four accepted a branch would be mispredicted often.
+constexpr int kSampleRows = 1000;
+
 template <class Inside>
-NeighbourList search(const CellList& cells, const Vec3* points, int num_points, Inside inside) {
+NeighbourList search(const CellList& cells, const Vec3* points, int num_points,
+                     const std::array<int, 3>& reach, Inside inside) {
   NeighbourList list;
   list.offsets.assign(1, 0);
   list.offsets.reserve(static_cast<std::size_t>(num_points) + 1);
@@ -41,27 +63,40 @@ NeighbourList search(const CellList& cells, const Vec3* points, int num_points, 
   const auto& start = cells.cell_start();
   const auto& index = cells.sorted_index();
   const auto& position = cells.sorted_position();
+  std::vector<int> row;
   for (int p = 0; p < num_points; ++p) {
     const Vec3 q = points[p];
     if (!q.allFinite())
       throw Error("find_neighbours: evaluation point " + std::to_string(p) +
                   " has a non-finite position " + describe(q));
     const auto c = cells.cell_coords(q);
-    const int i0 = std::max(c[0] - 1, 0), i1 = std::min(c[0] + 1, dims[0] - 1);
-    const int j0 = std::max(c[1] - 1, 0), j1 = std::min(c[1] + 1, dims[1] - 1);
-    const int k0 = std::max(c[2] - 1, 0), k1 = std::min(c[2] + 1, dims[2] - 1);
-    const std::size_t row_begin = list.neighbours.size();
+    const int i0 = std::max(c[0] - reach[0], 0), i1 = std::min(c[0] + reach[0], dims[0] - 1);
+    const int j0 = std::max(c[1] - reach[1], 0), j1 = std::min(c[1] + reach[1], dims[1] - 1);
+    const int k0 = std::max(c[2] - reach[2], 0), k1 = std::min(c[2] + reach[2], dims[2] - 1);
+    std::size_t candidates = 0;
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j)
+        candidates += static_cast<std::size_t>(start[cells.linear_index(i1, j, k) + 1] -
+                                               start[cells.linear_index(i0, j, k)]);
+    if (row.size() < candidates) row.resize(2 * candidates);
+    int found = 0;
     for (int k = k0; k <= k1; ++k) {
       for (int j = j0; j <= j1; ++j) {
         // Cells i0..i1 of this row are consecutive in x-fastest numbering.
-        const int s_begin = start[cells.linear_index(i0, j, k)];
         const int s_end = start[cells.linear_index(i1, j, k) + 1];
-        for (int s = s_begin; s < s_end; ++s)
-          if (inside(position[s] - q)) list.neighbours.push_back(index[s]);
+        for (int s = start[cells.linear_index(i0, j, k)]; s < s_end; ++s) {
+          row[found] = index[s];
+          found += inside(position[s] - q) ? 1 : 0;
+        }
       }
     }
-    std::sort(list.neighbours.begin() + static_cast<std::ptrdiff_t>(row_begin), list.neighbours.end());
+    list.neighbours.insert(list.neighbours.end(), row.begin(), row.begin() + found);
     list.offsets.push_back(static_cast<int>(list.neighbours.size()));
+    // Reserve once from the first rows' mean, instead of repeated regrowth of a list
+    // that reaches tens of millions of entries.
+    if (p == kSampleRows && num_points > 2 * kSampleRows)
+      list.neighbours.reserve(static_cast<std::size_t>(1.1 * static_cast<double>(list.neighbours.size()) /
+                                                       (p + 1) * num_points));
   }
   return list;
 }
@@ -86,30 +121,27 @@ bool SearchSupport::contains(const Vec3& r) const {
 NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
                               const SearchSupport& support) {
   check_support(support, "find_neighbours");
-  for (int d = 0; d < 3; ++d)
-    if (cells.cell_edge()[d] < support.radius[d])
-      throw Error("find_neighbours: the cell edge on axis " + std::to_string(d) + " (" +
-                  std::to_string(cells.cell_edge()[d]) + ") is shorter than the support radius (" +
-                  std::to_string(support.radius[d]) +
-                  "); build the CellList with edges >= the support radius");
+  const auto reach = stencil_reach(cells, support);
   if (support.shape == SupportShape::Box) {
     const Vec3 a = support.radius;
-    return search(cells, points, num_points, [a](const Vec3& r) {
-      return std::abs(r.x()) < a.x() && std::abs(r.y()) < a.y() && std::abs(r.z()) < a.z();
+    return search(cells, points, num_points, reach, [a](const Vec3& r) {
+      // & rather than && : no branches in the candidate loop.
+      return (std::abs(r.x()) < a.x()) & (std::abs(r.y()) < a.y()) & (std::abs(r.z()) < a.z());
     });
   }
   if (is_sphere(support)) {
     const double a2 = support.radius.x() * support.radius.x();
-    return search(cells, points, num_points, [a2](const Vec3& r) { return r.squaredNorm() < a2; });
+    return search(cells, points, num_points, reach, [a2](const Vec3& r) { return r.squaredNorm() < a2; });
   }
   const SearchSupport s = support;
-  return search(cells, points, num_points, [s](const Vec3& r) { return s.contains(r); });
+  return search(cells, points, num_points, reach, [s](const Vec3& r) { return s.contains(r); });
 }
 
 NeighbourList find_neighbours(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,
                               const SearchSupport& support) {
   check_support(support, "find_neighbours");
-  const CellList cells(particles.data(), static_cast<int>(particles.size()), support.radius);
+  const CellList cells(particles.data(), static_cast<int>(particles.size()),
+                       support.radius / kCellsPerRadius);
   return find_neighbours(cells, points.data(), static_cast<int>(points.size()), support);
 }
 
@@ -124,7 +156,7 @@ NeighbourSearch::NeighbourSearch(const SearchSupport& support, double skin)
 const NeighbourList& NeighbourSearch::build(const ParticleSet& ps) {
   const auto& x = ps.position();
   const SearchSupport searched = search_support();
-  const CellList cells(x.data(), ps.num_local(), searched.radius);
+  const CellList cells(x.data(), ps.num_local(), searched.radius / kCellsPerRadius);
   list_ = find_neighbours(cells, x.data(), ps.num_owned(), searched);
   built_positions_.assign(x.begin(), x.begin() + ps.num_owned());
   built_ = true;
@@ -134,7 +166,7 @@ const NeighbourList& NeighbourSearch::build(const ParticleSet& ps) {
 NeighbourList NeighbourSearch::query(const ParticleSet& ps, const std::vector<Vec3>& points) const {
   const auto& x = ps.position();
   const SearchSupport searched = search_support();
-  const CellList cells(x.data(), ps.num_local(), searched.radius);
+  const CellList cells(x.data(), ps.num_local(), searched.radius / kCellsPerRadius);
   return find_neighbours(cells, points.data(), static_cast<int>(points.size()), searched);
 }
 
@@ -157,6 +189,11 @@ bool NeighbourSearch::needs_rebuild(const ParticleSet& ps) const {
     }
   }
   return false;
+}
+
+void sort_rows(NeighbourList& list) {
+  for (int p = 0; p < list.num_points(); ++p)
+    std::sort(list.neighbours.begin() + list.begin(p), list.neighbours.begin() + list.end(p));
 }
 
 bool NeighbourSearch::needs_rebuild(const ParticleSet& ps, const Communicator& comm) const {

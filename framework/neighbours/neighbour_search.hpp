@@ -11,15 +11,16 @@
 // itself a particle lists itself (r = 0). With particles of different spacing, search
 // with the largest support and let the kernel's own support test discard the rest.
 //
-// Rows of the resulting NeighbourList are sorted by ascending local particle index, so
-// the result does not depend on the cell traversal order.
+// Rows list the neighbours in cell traversal order (deterministic for given positions;
+// ascending when the particles are cell-sorted x-fastest). Sorting every row costs about
+// as much as the search itself, so it is left to sort_rows() for callers that need it.
 //
 // Verlet skin: NeighbourSearch searches a support enlarged by (1 + skin) and keeps the
 // list (and with it the operators' sparsity pattern) until some particle has moved more
 // than skin*a/2 on some axis since the build; then no pair can have come within a
 // without being listed, because two particles approach each other by at most twice the
-// largest displacement. The halo cutoff must be at least search_support() for the ghosts
-// to cover the enlarged support (see framework/parallel/halo.hpp).
+// largest displacement. The halo cutoff must be at least search_support().reach() for
+// the ghosts to cover the enlarged support (see framework/parallel/halo.hpp).
 #include <vector>
 
 #include "framework/core/types.hpp"
@@ -42,17 +43,24 @@ struct SearchSupport {
   SearchSupport scaled(double factor) const { return {shape, radius * factor}; }
   /// True when r = x_particle - x_point lies strictly inside the support.
   bool contains(const Vec3& r) const;
+  /// The largest |r| inside the support: max a_d for an ellipsoid, |a| (the corner) for a
+  /// box. The halo cutoff must be at least this (a Euclidean distance).
+  double reach() const { return shape == SupportShape::Box ? radius.norm() : radius.maxCoeff(); }
 };
 
 /// Neighbours of points [0, num_points) among the points binned in `cells`, as indices
-/// into the positions the CellList was built from. Needs cells.cell_edge() >=
-/// support.radius on every axis (throws ispg::Error otherwise, or on a non-finite point).
+/// into the positions the CellList was built from. Any cell edge works (the stencil
+/// reaches ceil(radius/edge) cells per axis); edge = radius is the fastest measured.
+/// Throws ispg::Error on a non-finite point or a non-positive radius.
 NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
                               const SearchSupport& support);
 
 /// Convenience: bins all of `particles`, then searches around every one of `points`.
 NeighbourList find_neighbours(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,
                               const SearchSupport& support);
+
+/// Sorts every row of `list` by ascending local index.
+void sort_rows(NeighbourList& list);
 
 /// The neighbour lists of a ParticleSet's owned particles over ALL its local particles
 /// (owned and ghosts), with an optional Verlet skin.

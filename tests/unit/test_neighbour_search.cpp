@@ -58,8 +58,11 @@ std::vector<std::vector<int>> brute_force(const std::vector<Vec3>& particles,
   return rows;
 }
 
+// Row p of the list, sorted (rows come in cell traversal order).
 std::vector<int> row(const NeighbourList& list, int p) {
-  return std::vector<int>(list.neighbours.begin() + list.begin(p), list.neighbours.begin() + list.end(p));
+  std::vector<int> r(list.neighbours.begin() + list.begin(p), list.neighbours.begin() + list.end(p));
+  std::sort(r.begin(), r.end());
+  return r;
 }
 
 void expect_equal_to_brute_force(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,
@@ -69,7 +72,7 @@ void expect_equal_to_brute_force(const std::vector<Vec3>& particles, const std::
   ASSERT_EQ(list.num_points(), static_cast<int>(points.size()));
   std::size_t entries = 0;
   for (int p = 0; p < list.num_points(); ++p) {
-    ASSERT_EQ(row(list, p), expected[p]) << "point " << p;  // rows are sorted ascending
+    ASSERT_EQ(row(list, p), expected[p]) << "point " << p;
     entries += expected[p].size();
   }
   EXPECT_EQ(list.num_entries(), entries);
@@ -88,6 +91,18 @@ TEST(NeighbourSearch, RandomCloudBoxMatchesBruteForce) {
 TEST(NeighbourSearch, RandomCloudEllipsoidMatchesBruteForce) {
   const auto x = random_cloud(3000, Vec3(0.0, 0.0, 0.0), Vec3(1.0, 2.0, 0.7), 3);
   expect_equal_to_brute_force(x, x, {SupportShape::Ellipsoid, Vec3(0.07, 0.2, 0.11)});
+}
+
+TEST(NeighbourSearch, CellsSmallerThanTheRadiusWidenTheStencil) {
+  // Enough points that the cells keep the requested edges (no enlargement): the
+  // stencil must then reach 3 cells on x, 2 on y and 1 on z.
+  const auto x = random_cloud(5000, Vec3::Zero(), Vec3::Ones(), 19);
+  const CellList cells(x.data(), 5000, Vec3(0.034, 0.05, 0.2));
+  ASSERT_LT(cells.cell_edge().x(), 0.1 / 2);
+  const SearchSupport s = SearchSupport::sphere(0.1);
+  const NeighbourList list = find_neighbours(cells, x.data(), 5000, s);
+  const auto expected = brute_force(x, x, s);
+  for (int p = 0; p < 5000; ++p) ASSERT_EQ(row(list, p), expected[p]) << "point " << p;
 }
 
 TEST(NeighbourSearch, EveryParticleListsItself) {
@@ -180,11 +195,6 @@ TEST(NeighbourSearch, RejectsBadInput) {
   bad[3].y() = std::nan("");
   EXPECT_THROW(find_neighbours(bad, x, SearchSupport::sphere(0.1)), Error);
   EXPECT_THROW(find_neighbours(x, bad, SearchSupport::sphere(0.1)), Error);
-  // Enough points that the cells keep the requested 0.05 edge (no enlargement).
-  const auto dense = random_cloud(5000, Vec3::Zero(), Vec3::Ones(), 10);
-  const CellList small(dense.data(), 5000, Vec3::Constant(0.05));
-  ASSERT_LT(small.cell_edge().x(), 0.1);
-  EXPECT_THROW(find_neighbours(small, dense.data(), 10, SearchSupport::sphere(0.1)), Error);
   EXPECT_THROW(NeighbourSearch(SearchSupport::sphere(0.1), -0.1), Error);
 }
 
