@@ -75,7 +75,8 @@ Teuchos::ParameterList framework_valid_parameters() {
   add_real(s, "max_speed", 1e30, "length/time", "A particle faster than this stops the run as unstable", 0.0);
 
   auto& solver = add_named_sections(v, "solvers",
-      "Linear solvers by name (e.g. pressure, viscosity); a module's solver that is not given uses the defaults");
+      "Linear solvers by name (e.g. pressure, viscosity); keys not given take the module's defaults",
+      /*fill_defaults=*/false);
   solver.setParameters(linear_solver_valid_parameters());
   return v;
 }

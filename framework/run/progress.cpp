@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace ispg {
 
@@ -12,7 +13,11 @@ ProgressMode parse_progress_mode(const std::string& mode, bool is_root) {
   if (!is_root || mode == "none") return ProgressMode::None;
   if (mode == "bar") return ProgressMode::Bar;
   if (mode == "log") return ProgressMode::Log;
-  return isatty(STDOUT_FILENO) ? ProgressMode::Bar : ProgressMode::Log;
+  // mpiexec may hand rank 0 a pseudo-terminal even when its own output goes to a file,
+  // so a terminal also needs a TERM that can redraw, and CI logs always get plain lines.
+  const char* term = std::getenv("TERM");
+  const bool redraws = term && std::string(term) != "dumb" && !std::getenv("CI");
+  return isatty(STDOUT_FILENO) && redraws ? ProgressMode::Bar : ProgressMode::Log;
 }
 
 ProgressReporter::ProgressReporter(ProgressMode mode, double end_time, long max_steps,
@@ -58,6 +63,7 @@ std::string ProgressReporter::line(double time, long step, double dt, const std:
 
 void ProgressReporter::update(double time, long step, double dt, const std::string& extra) {
   if (mode_ == ProgressMode::None) return;
+  last_dt_ = dt;
   if (start_step_ < 0) {
     start_step_ = step - 1;
     start_time_ = time - dt;
@@ -78,7 +84,7 @@ void ProgressReporter::update(double time, long step, double dt, const std::stri
 void ProgressReporter::finish(double time, long step) {
   if (mode_ == ProgressMode::None) return;
   if (mode_ == ProgressMode::Bar) {
-    if (printed_bar_) out_ << "\r" << line(time, step, 0.0, "") << "\x1b[K\n" << std::flush;
+    if (printed_bar_) out_ << "\r" << line(time, step, last_dt_, "") << "\x1b[K\n" << std::flush;
   }
 }
 

@@ -32,6 +32,7 @@ class ProgressReporter {
   std::ostream& out_;
   std::chrono::steady_clock::time_point start_, last_print_;
   double start_time_ = -1;
+  double last_dt_ = 0.0;
   long start_step_ = -1;
   bool printed_bar_ = false;
 };

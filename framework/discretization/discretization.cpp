@@ -1,0 +1,123 @@
+#include "framework/discretization/discretization.hpp"
+
+#include <Teuchos_Array.hpp>
+
+#include <algorithm>
+
+#include "framework/core/error.hpp"
+#include "framework/kernels/kernel.hpp"
+#include "framework/kernels/kernel_factory.hpp"
+#include "framework/neighbours/cell_sort.hpp"
+#include "framework/neighbours/neighbour_search.hpp"
+#include "framework/parallel/halo.hpp"
+#include "framework/parallel/migration.hpp"
+#include "framework/parallel/partition.hpp"
+#include "framework/parallel/periodic_box.hpp"
+#include "framework/particles/particle_set.hpp"
+#include "framework/shape/mls_shape_functions.hpp"
+
+namespace ispg {
+
+namespace {
+
+Vec3 vec(const Teuchos::ParameterList& p, const std::string& key) {
+  const auto& a = p.get<Teuchos::Array<double>>(key);
+  return Vec3(a[0], a[1], a[2]);
+}
+
+std::array<bool, 3> periodic_axes(const Teuchos::ParameterList& domain) {
+  std::array<bool, 3> axes{{false, false, false}};
+  for (const auto& a : domain.get<Teuchos::Array<std::string>>("periodic")) axes[a[0] - 'x'] = true;
+  return axes;
+}
+
+}  // namespace
+
+Discretization::Discretization(const Teuchos::ParameterList& d, const Teuchos::ParameterList& domain,
+                               const Communicator& comm)
+    : comm_(comm),
+      kernel_(make_kernel(d.get<std::string>("kernel"))),
+      dilation_(vec(d, "dilation")),
+      basis_(parse_basis(d.get<std::string>("basis"))),
+      skin_(d.get<double>("neighbour_skin")),
+      sort_interval_(d.get<int>("sort_interval")),
+      min_rcond_(d.get<double>("min_reciprocal_condition")),
+      periodic_(std::make_unique<PeriodicBox>(vec(domain, "min"), vec(domain, "max"), periodic_axes(domain))),
+      partition_(std::make_unique<Partition>()),
+      halo_(std::make_unique<Halo>()) {}
+
+Discretization::~Discretization() = default;
+
+const NeighbourList& Discretization::neighbours() const { return search_->list(); }
+
+void Discretization::initialise(ParticleSet& ps) {
+  periodic_->wrap_owned(ps);
+  *partition_ = Partition::compute(ps, comm_);
+  migrate(ps, *partition_, comm_);
+  // One search support for all particles: the largest particle spacing times the
+  // dilation; each node's kernel then applies its own support (node_support()).
+  double h = 0.0;
+  for (int i = 0; i < ps.num_owned(); ++i) h = std::max(h, ps.spacing()[i]);
+  h = comm_.max(h);
+  const Vec3 a = dilation_ * h;
+  const SearchSupport support = kernel_->box_support() ? SearchSupport::box(a)
+                                                       : SearchSupport{SupportShape::Ellipsoid, a};
+  search_ = std::make_unique<NeighbourSearch>(support, skin_);
+  rebuild(ps);
+}
+
+void Discretization::rebuild(ParticleSet& ps) {
+  // Re-sorting by cell keeps neighbours close in memory (platform.md: 6x at 1e6
+  // particles); the partition is refreshed at the same time, so ranks stay balanced as
+  // the fluid moves.
+  if (rebuilds_ % sort_interval_ == 0) {
+    if (rebuilds_ > 0) {
+      *partition_ = Partition::compute(ps, comm_);
+      migrate(ps, *partition_, comm_);
+    }
+    ps.permute_owned(cell_sort_order(ps, search_->search_support().radius.maxCoeff()));
+  }
+  ++rebuilds_;
+  *halo_ = Halo::build(ps, search_->search_support().radius.maxCoeff(), *periodic_, comm_);
+  compute_node_support(ps);
+  search_->build(ps);
+  ++pattern_version_;
+  tables_.clear();
+}
+
+void Discretization::update(ParticleSet& ps) {
+  periodic_->wrap_owned(ps);
+  if (search_->needs_rebuild(ps, comm_)) {
+    migrate(ps, *partition_, comm_);
+    rebuild(ps);
+    return;
+  }
+  halo_->update(ps, {ps.find_field("position")});
+  tables_.clear();
+}
+
+void Discretization::compute_node_support(const ParticleSet& ps) {
+  node_support_.resize(ps.num_local());
+  for (int i = 0; i < ps.num_local(); ++i) node_support_[i] = dilation_ * ps.spacing()[i];
+}
+
+const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps, Basis basis, int order) {
+  // A table of higher order holds the lower derivatives too.
+  for (int o = order; o <= 2; ++o) {
+    auto it = tables_.find(static_cast<int>(basis) * 10 + o);
+    if (it != tables_.end()) return it->second;
+  }
+  const int n = ps.num_owned();
+  const std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + n);
+  const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
+  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_});
+  auto& table = tables_[static_cast<int>(basis) * 10 + order];
+  mls.compute(ps.position(), node_support_, points, search_->list(), table, &ids);
+  return table;
+}
+
+void Discretization::update_ghosts(ParticleSet& ps, const std::vector<int>& fields) { halo_->update(ps, fields); }
+
+void Discretization::reverse_add(ParticleSet& ps, const std::vector<int>& fields) { halo_->reverse_add(ps, fields); }
+
+}  // namespace ispg

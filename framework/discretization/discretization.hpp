@@ -1,0 +1,93 @@
+#pragma once
+// The particle discretization of one run: the distribution of particles over ranks
+// (partition, migration, ghost halo with periodic images), neighbour lists with a Verlet
+// skin, and MLS shape-function tables at the owned particles (the nodal integration
+// points of the paper's direct nodal integration, Sec. 3.2).
+//
+// Data path: positions change in the Move stage -> update() wraps periodic axes and,
+// when a particle moved more than half the skin, migrates, re-sorts every
+// sort_interval rebuilds, rebuilds the halo and the neighbour lists (a new pattern
+// version); otherwise it only refreshes the ghosts' positions. Shape-function tables are
+// recomputed lazily, for the basis and derivative order a module asks for.
+#include <Teuchos_ParameterList.hpp>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "framework/core/types.hpp"
+#include "framework/neighbours/neighbour_list.hpp"
+#include "framework/parallel/communicator.hpp"
+#include "framework/shape/basis.hpp"
+#include "framework/shape/shape_function_table.hpp"
+
+namespace ispg {
+
+class Kernel;
+class Halo;
+class ParticleSet;
+class NeighbourSearch;
+class Partition;
+class PeriodicBox;
+
+class Discretization {
+ public:
+  /// `discretization` and `domain` are the validated case sections of those names.
+  Discretization(const Teuchos::ParameterList& discretization, const Teuchos::ParameterList& domain,
+                 const Communicator& comm);
+  ~Discretization();
+
+  /// Distributes freshly created (or restarted) particles and builds everything. Collective.
+  void initialise(ParticleSet& particles);
+  /// Brings the discretization up to date after the particles moved. Collective.
+  void update(ParticleSet& particles);
+  /// Marks the shape functions stale without moving (e.g. after a restart).
+  void invalidate() { tables_.clear(); }
+
+  const Kernel& kernel() const { return *kernel_; }
+  Basis default_basis() const { return basis_; }
+  const Vec3& dilation() const { return dilation_; }
+  /// Neighbours of the owned particles among all local particles (with the skin).
+  const NeighbourList& neighbours() const;
+  /// MLS shape functions at the owned particles, of `basis` with derivatives up to
+  /// `order` (0, 1, 2); computed on first request after each update and cached.
+  const ShapeFunctionTable& shape_functions(const ParticleSet& particles, Basis basis, int order);
+  /// The same with the case's basis.
+  const ShapeFunctionTable& shape_functions(const ParticleSet& particles, int order) {
+    return shape_functions(particles, basis_, order);
+  }
+  /// Support radius per axis of every local particle (dilation times spacing).
+  const std::vector<Vec3>& node_support() const { return node_support_; }
+  /// Increases whenever the neighbour lists (and so operator sparsity patterns) change.
+  long pattern_version() const { return pattern_version_; }
+  long rebuild_count() const { return rebuilds_; }
+
+  /// Copies the chosen fields of owned particles to their ghosts (halo update). Collective.
+  void update_ghosts(ParticleSet& particles, const std::vector<int>& fields);
+  /// Adds the ghosts' values of the chosen fields into their owners. Collective.
+  void reverse_add(ParticleSet& particles, const std::vector<int>& fields);
+
+  const PeriodicBox& periodic_box() const { return *periodic_; }
+
+ private:
+  void rebuild(ParticleSet& particles);
+  void compute_node_support(const ParticleSet& particles);
+
+  Communicator comm_;
+  std::unique_ptr<Kernel> kernel_;
+  Vec3 dilation_;
+  Basis basis_;
+  double skin_;
+  int sort_interval_;
+  double min_rcond_;
+  std::unique_ptr<PeriodicBox> periodic_;
+  std::unique_ptr<Partition> partition_;
+  std::unique_ptr<Halo> halo_;
+  std::unique_ptr<NeighbourSearch> search_;
+  std::vector<Vec3> node_support_;
+  std::map<int, ShapeFunctionTable> tables_;  ///< key: basis * 10 + order
+  long pattern_version_ = 0;
+  long rebuilds_ = 0;
+};
+
+}  // namespace ispg
