@@ -1,6 +1,5 @@
 #include "framework/shape/mls_shape_functions.hpp"
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -8,6 +7,7 @@
 #include "framework/core/error.hpp"
 #include "framework/kernels/kernel_dispatch.hpp"
 #include "framework/shape/polynomial_basis.hpp"
+#include "framework/shape/small_spd_inverse.hpp"
 
 namespace ispg {
 
@@ -40,7 +40,7 @@ struct MlsInput {
     message << "is singular or ill-conditioned: " << nodes_in_support << " nodes lie in its support for the "
             << terms << " terms of the " << basis_name(in.basis)
             << " basis, but they lie too close to a plane or a line (for the quadratic basis also a "
-               "quadric surface) to fit it, as in a single layer of particles; reciprocal condition estimate "
+               "quadric surface) to fit it, as in a single layer of particles; reciprocal condition number "
             << reciprocal_condition << " < " << in.min_reciprocal_condition << ". ";
   }
   message << "Increase the dilation parameter (DX, DY, DZ: support radius = dilation * particle spacing; "
@@ -87,9 +87,8 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
 
   const Eigen::Matrix<double, N, 3> dp_dxi = Poly::first_derivatives_at_origin();
   const Eigen::Matrix<double, N, 6> d2p_dxi2 = Poly::second_derivatives_at_origin();
-  const BasisVector p_at_origin = BasisVector::Unit(0);
   const int num_nodes = static_cast<int>(in.node_positions.size());
-  Eigen::LLT<Matrix> cholesky;
+  Matrix inverse;
 
   for (int p = 0; p < in.candidates.num_points(); ++p) {
     const Vec3 x = in.eval_points[p];
@@ -105,9 +104,14 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
       }
       const Vec3 r = x - in.node_positions[node];
       const Vec3& a = in.node_support[node];
-      if (!kernel.inside(r, a)) continue;
-      const KernelDerivatives d = kernel.template evaluate<Order>(r, a);
-      if (!(d.value > 0.0)) continue;
+      const KernelDerivatives d =
+          kernel.inside(r, a) ? kernel.template evaluate<Order>(r, a) : KernelDerivatives{};
+      if (!(d.value > 0.0)) {  // outside the support: the entry stays, with zeros
+        out.value[k] = 0.0;
+        if constexpr (Order >= 1) out.gradient[k].setZero();
+        if constexpr (Order >= 2) out.hessian[k].setZero();
+        continue;
+      }
       s.entry[m] = k;
       s.offset[m] = -r;
       s.w[m] = d.value;
@@ -123,13 +127,14 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
     Matrix moment = Matrix::Zero();
     for (int j = 0; j < m; ++j) {
       s.p[j] = Poly::evaluate(s.offset[j] * inv_h);
+      // Column by column: Eigen's general outer product is not inlined for N = 10.
       moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
     }
-    cholesky.compute(moment);
-    const double rcond = cholesky.info() == Eigen::Success ? cholesky.rcond() : 0.0;
+    const double rcond = SmallSpdInverse<N>::invert(moment, inverse);
     if (!(rcond >= in.min_reciprocal_condition)) throw_degenerate_neighbourhood(in, p, m, rcond);
 
-    const BasisVector g = cholesky.solve(p_at_origin);
+    // g = M^-1 p(0); in the shifted basis p(0) = e_0.
+    const BasisVector g = inverse.col(0);
     for (int j = 0; j < m; ++j) s.c0[j] = s.p[j].dot(g);
 
     // Pass 3: g_i = M^{-1} (p_i - M_i g), M_i g = sum w_J,i (p_J . g) p_J.
@@ -138,7 +143,7 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
     if constexpr (Order >= 1) {
       Eigen::Matrix<double, N, 3> rhs = dp_dxi * inv_h;
       for (int j = 0; j < m; ++j) rhs.noalias() -= s.p[j] * (s.c0[j] * s.dw[j]).transpose();
-      g1 = cholesky.solve(rhs);
+      g1.noalias() = inverse.lazyProduct(rhs);
     }
     // Pass 4: g_ij = M^{-1} (p_ij - M_i g_j - M_j g_i - M_ij g).
     if constexpr (Order >= 2) {
@@ -154,7 +159,7 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
         }
         rhs.noalias() -= s.p[j] * coeff;
       }
-      g2 = cholesky.solve(rhs);
+      g2.noalias() = inverse.lazyProduct(rhs);
     }
 
     // Pass 5: the shape functions and their derivatives.
@@ -239,10 +244,11 @@ void MlsShapeFunctions::compute(const std::vector<Vec3>& node_positions, const s
   out.num_nodes = static_cast<int>(node_positions.size());
   out.basis = settings_.basis;
   const std::size_t entries = candidates.num_entries();
-  out.value.assign(entries, 0.0);
-  if (order >= 1) out.gradient.assign(entries, Vec3::Zero());
+  // Every entry is written by compute_rows (zeros outside the support), so no pre-fill.
+  out.value.resize(entries);
+  if (order >= 1) out.gradient.resize(entries);
   else out.gradient.clear();
-  if (order >= 2) out.hessian.assign(entries, Mat3::Zero());
+  if (order >= 2) out.hessian.resize(entries);
   else out.hessian.clear();
 
   const MlsInput in{node_positions, node_support, eval_points, candidates,

@@ -29,8 +29,8 @@ namespace ispg {
 struct ShapeFunctionSettings {
   Basis basis = Basis::Linear;
   int derivative_order = 1;  ///< 0: values, 1: + gradients, 2: + Hessians
-  /// Smallest accepted estimate of the reciprocal 1-norm condition number of the moment
-  /// matrix in the scaled basis; below it the point's neighbourhood is degenerate.
+  /// Smallest accepted reciprocal 1-norm condition number of the moment matrix in the
+  /// scaled basis, 1 / (|M|_1 |M^-1|_1); below it the point's neighbourhood is degenerate.
   double min_reciprocal_condition = 1e-10;
 };
 
