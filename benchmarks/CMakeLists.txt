@@ -1,1 +1,6 @@
 # Benchmarks: run time against error, scaling, stress. Built, not run by ctest.
+
+# MLS shape functions: microseconds per point for values+gradients(+Hessians), linear and
+# quadratic basis, box and spherical cubic spline, 30^3 lattice.
+add_executable(bench_shape_function_cost shape_function_cost.cpp)
+target_link_libraries(bench_shape_function_cost PRIVATE ispg_framework ispg_warnings)
