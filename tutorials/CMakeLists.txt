@@ -1,1 +1,14 @@
-# Tutorials: numbered, self-contained cases; each runs in CTest in a short mode.
+# Tutorials: numbered, self-contained cases. Each runs in CTest in its short mode (the
+# case as written, or with the --set overrides of ISPG_TUTORIAL_SHORT_<dir>), at 1 rank,
+# and its summary.json must report status "completed".
+function(ispg_add_tutorial dir)
+  set(out ${PROJECT_BINARY_DIR}/tutorials/${dir})
+  add_test(NAME tutorial.${dir}
+           COMMAND ${CMAKE_COMMAND} -E env ${ISPG_MPI_ENV_LIST}
+                   $<TARGET_FILE:ispg> run ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/case.yaml
+                   --output ${out} --progress log ${ARGN})
+  set_tests_properties(tutorial.${dir} PROPERTIES LABELS tutorial)
+endfunction()
+
+set(ISPG_MPI_ENV_LIST OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+ispg_add_tutorial(00_particle_poisson)

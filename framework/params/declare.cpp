@@ -88,9 +88,11 @@ void add_open_section(Teuchos::ParameterList& list, const std::string& name, con
 }
 
 Teuchos::ParameterList& add_named_sections(Teuchos::ParameterList& list, const std::string& name,
-                                           const std::string& doc) {
+                                           const std::string& doc, bool fill_defaults) {
   auto& sub = list.sublist(name, false, doc);
-  list.getEntryRCP(name)->setValidator(spec(Kind::NamedSections));
+  auto s = spec(Kind::NamedSections);
+  s->fill_defaults = fill_defaults;
+  list.getEntryRCP(name)->setValidator(s);
   auto& tmpl = sub.sublist(kTemplateName, false, "one user-named entry");
   sub.getEntryRCP(kTemplateName)->setValidator(spec(Kind::Section));
   return tmpl;

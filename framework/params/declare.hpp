@@ -43,9 +43,10 @@ Teuchos::ParameterList& add_section(Teuchos::ParameterList& list, const std::str
 /// A section whose keys belong to a library that validates them itself (MueLu, Ifpack2).
 void add_open_section(Teuchos::ParameterList& list, const std::string& name, const std::string& doc);
 /// A section of user-named sections (for example scene blocks); returns the template
-/// that every named section is validated against.
+/// that every named section is validated against. Without fill_defaults the entries are
+/// only checked, so their consumer can tell what the user gave from what it defaults to.
 Teuchos::ParameterList& add_named_sections(Teuchos::ParameterList& list, const std::string& name,
-                                           const std::string& doc);
+                                           const std::string& doc, bool fill_defaults = true);
 /// The name under which add_named_sections stores its template.
 inline const char* kTemplateName = "<name>";
 

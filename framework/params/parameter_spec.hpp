@@ -34,6 +34,7 @@ class ParameterSpec : public Teuchos::ParameterEntryValidator {
   std::vector<std::string> choices;   ///< Choice / TextArray
   int array_size = -1;                ///< fixed array length, or -1 for any
   bool optional = false;              ///< a section that is not filled in when absent
+  bool fill_defaults = true;          ///< NamedSections: fill each entry's defaults
 
   const std::string getXMLTypeName() const override { return "ispg_parameter_spec"; }
   void printDoc(const std::string& doc, std::ostream& out) const override;

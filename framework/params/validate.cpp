@@ -57,7 +57,8 @@ class Validator {
  public:
   explicit Validator(const InputSource& source) : source_(source) {}
 
-  void check_list(ParameterList& input, const ParameterList& valid, const std::string& prefix) {
+  void check_list(ParameterList& input, const ParameterList& valid, const std::string& prefix,
+                  bool fill = true) {
     for (auto it = input.begin(); it != input.end(); ++it) {
       const std::string& name = input.name(it);
       const std::string path = join_path(prefix, name);
@@ -69,6 +70,7 @@ class Validator {
       check_entry(input, name, *v, path);
     }
     // Defaults for what the input leaves out.
+    if (!fill) return;
     for (auto it = valid.begin(); it != valid.end(); ++it) {
       const std::string& name = valid.name(it);
       if (input.isParameter(name)) continue;
@@ -166,7 +168,7 @@ class Validator {
             problem("'" + child + "' must be a section");
             continue;
           }
-          check_list(sub.sublist(sub.name(it)), tmpl, child);
+          check_list(sub.sublist(sub.name(it)), tmpl, child, s.fill_defaults);
         }
         return;
       }

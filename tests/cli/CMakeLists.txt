@@ -1,1 +1,25 @@
-# Command-line tests: the executable's own error messages and help output.
+# Command-line tests: the executable's help, describe, and its refusal of bad input with
+# a non-zero status and a message that names the problem.
+set(env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+function(ispg_cli_test name regex)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -E env ${env} $<TARGET_FILE:ispg> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+function(ispg_cli_failure name pattern)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -E env ${env} bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh
+                   "${pattern}" $<TARGET_FILE:ispg> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+ispg_cli_test(help "Physics modules built into this executable.*poisson" --help)
+ispg_cli_test(version "ispg [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit" --version)
+ispg_cli_test(describe_all "kernel: cubic_box.*one of: cubic_box" describe)
+ispg_cli_test(describe_module "modules:.*poisson:.*wavenumber" describe poisson)
+ispg_cli_test(describe_section "end_time: 1.*Simulated time at which the run stops" describe time)
+ispg_cli_test(check_valid "valid" check ${PROJECT_SOURCE_DIR}/tutorials/00_particle_poisson/case.yaml)
+ispg_cli_failure(misspelt_override "unknown key 'end_tme'"
+  check ${PROJECT_SOURCE_DIR}/tutorials/00_particle_poisson/case.yaml --set time.end_tme=1)
+ispg_cli_failure(missing_case "cannot open case file" run /nonexistent/case.yaml)
+ispg_cli_failure(unknown_command "unknown command 'rnu'" rnu case.yaml)
+ispg_cli_failure(unknown_describe "no module or section named 'nosuch'" describe nosuch)
