@@ -62,7 +62,7 @@ struct SupportScratch {
   std::vector<double> c0;                                             // g . p_J
   std::vector<int> entry;                                             // table entry k
 
-  void reserve(int n, int order) {
+  void resize(int n, int order) {
     p.resize(n);
     offset.resize(n);
     w.resize(n);
@@ -83,7 +83,7 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
   int longest_row = 0;
   for (int p = 0; p < in.candidates.num_points(); ++p) longest_row = std::max(longest_row, in.candidates.count(p));
   SupportScratch<N> s;
-  s.reserve(longest_row, Order);
+  s.resize(longest_row, Order);
 
   const Eigen::Matrix<double, N, 3> dp_dxi = Poly::first_derivatives_at_origin();
   const Eigen::Matrix<double, N, 6> d2p_dxi2 = Poly::second_derivatives_at_origin();
@@ -94,7 +94,7 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
     const Vec3 x = in.eval_points[p];
     // Pass 1: kernel values and derivatives of the nodes whose support contains x.
     int m = 0;
-    double h = 0.0;
+    Vec3 h = Vec3::Zero();  // scale of the basis per axis: the largest support radius
     for (int k = in.candidates.begin(p); k < in.candidates.end(p); ++k) {
       const LocalIndex node = in.candidates.neighbours[k];
       if (node < 0 || node >= num_nodes) {
@@ -117,16 +117,19 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
       s.w[m] = d.value;
       if constexpr (Order >= 1) s.dw[m] = d.gradient;
       if constexpr (Order >= 2) s.d2w[m] = d.hessian;
-      h = std::max(h, r.cwiseAbs().maxCoeff());
+      h = h.cwiseMax(a);
       ++m;
     }
-    if (m < N || !(h > 0.0)) throw_degenerate_neighbourhood(in, p, m, 0.0);
+    if (m < N) throw_degenerate_neighbourhood(in, p, m, 0.0);
 
-    // Pass 2: moment matrix M = sum w p p^T in the basis p((x_J - x) / h).
-    const double inv_h = 1.0 / h;
+    // Pass 2: moment matrix M = sum w p p^T in the basis p((x_J - x) ./ h). Scaling by the
+    // support radii (not by the node offsets) keeps M of order one for any spacing and
+    // anisotropic dilation, while a neighbourhood that is flat relative to the support
+    // still shows as an ill-conditioned M.
+    const Vec3 inv_h = h.cwiseInverse();
     Matrix moment = Matrix::Zero();
     for (int j = 0; j < m; ++j) {
-      s.p[j] = Poly::evaluate(s.offset[j] * inv_h);
+      s.p[j] = Poly::evaluate(s.offset[j].cwiseProduct(inv_h));
       // Column by column: Eigen's general outer product is not inlined for N = 10.
       moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
     }
@@ -141,13 +144,15 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
     Eigen::Matrix<double, N, 3> g1;
     Eigen::Matrix<double, N, 6> g2;
     if constexpr (Order >= 1) {
-      Eigen::Matrix<double, N, 3> rhs = dp_dxi * inv_h;
+      Eigen::Matrix<double, N, 3> rhs = dp_dxi * inv_h.asDiagonal();  // d/dx_i = (1/h_i) d/dxi_i
       for (int j = 0; j < m; ++j) rhs.noalias() -= s.p[j] * (s.c0[j] * s.dw[j]).transpose();
       g1.noalias() = inverse.lazyProduct(rhs);
     }
     // Pass 4: g_ij = M^{-1} (p_ij - M_i g_j - M_j g_i - M_ij g).
     if constexpr (Order >= 2) {
-      Eigen::Matrix<double, N, 6> rhs = d2p_dxi2 * (inv_h * inv_h);
+      Eigen::Matrix<double, N, 6> rhs;
+      for (int q = 0; q < 6; ++q)
+        rhs.col(q) = d2p_dxi2.col(q) * (inv_h[kHessianPairs[q][0]] * inv_h[kHessianPairs[q][1]]);
       for (int j = 0; j < m; ++j) {
         const Eigen::RowVector3d c = s.p[j].transpose() * g1;
         const Vec3& dw = s.dw[j];

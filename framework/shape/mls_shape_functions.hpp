@@ -4,10 +4,11 @@
 //
 //   Psi_J(x) = p(x)^T M(x)^{-1} p(x_J) w(x - x_J, a_J),   M(x) = sum_J w(x - x_J, a_J) p(x_J) p(x_J)^T.
 //
-// The basis is shifted and scaled to the evaluation point, p((y - x_eval) / h) with h the
-// largest node offset in the support, which keeps M of order one whatever the particle
-// spacing. The shape functions do not depend on that choice (a fixed invertible change of
-// basis), so derivatives are those of the full MLS function, derivatives of M included:
+// The basis is shifted and scaled to the evaluation point, p((y - x_eval) ./ h) with h the
+// largest support radius per axis among the nodes in the support, which keeps M of order
+// one whatever the particle spacing. The shape functions do not depend on that choice (a
+// fixed invertible change of basis), so derivatives are those of the full MLS function,
+// derivatives of M included:
 //   M g = p,  M g_i = p_i - M_i g,  M g_ij = p_ij - M_i g_j - M_j g_i - M_ij g,
 //   Psi_J = (g.p_J) w_J,  Psi_J,i = (g_i.p_J) w_J + (g.p_J) w_J,i,  ...
 // (Belytschko et al. 1996, "Meshless methods: an overview"). Hence the linear basis

@@ -4,6 +4,7 @@
 // fields with gradients, Hessians and Laplacians, to round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 #include <string>
@@ -305,6 +306,39 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<ShapeFunctionProperties::ParamType>& param) {
       return std::get<0>(param.param) + (std::get<1>(param.param) ? "_perturbed" : "_regular");
     });
+
+TEST(MlsAnisotropicSupport, ReproductionHoldsForUnequalDilationPerAxis) {
+  // Spacing (0.1, 0.07, 0.03) with support radii dilation * spacing per axis (DX, DY, DZ
+  // acting on different spacings): the basis scaling per axis must keep M well posed.
+  const Vec3 spacing(0.1, 0.07, 0.03);
+  for (Basis basis : {Basis::Linear, Basis::Quadratic}) {
+    const double dilation = basis == Basis::Linear ? 1.5 : 2.4;
+    Cloud cloud;
+    std::vector<Vec3> points;
+    for (int i = 0; i < kLattice; ++i)
+      for (int j = 0; j < kLattice; ++j)
+        for (int k = 0; k < kLattice; ++k) {
+          cloud.position.push_back(spacing.cwiseProduct(Vec3(i, j, k)));
+          cloud.support.push_back(dilation * spacing);
+          if (std::min({i, j, k}) >= 3 && std::max({i, j, k}) < kLattice - 3) points.push_back(cloud.position.back());
+        }
+    const std::vector<double> f = sample(cloud, quadratic_field);
+    const std::vector<double> g = sample(cloud, linear_field);
+    for (const std::string& name : kernel_names()) {
+      const auto kernel = make_kernel(name);
+      ShapeFunctionTable t;
+      MlsShapeFunctions(*kernel, {basis, 2, 1e-10}).compute(cloud.position, cloud.support, points,
+                                                            box_candidates(cloud, points), t);
+      for (int p = 0; p < t.num_points(); ++p) {
+        EXPECT_NEAR((gradient(t, p, g) - kLinearGradient).cwiseAbs().maxCoeff(), 0.0, 1e-12) << name;
+        if (basis == Basis::Quadratic) {
+          EXPECT_NEAR((gradient(t, p, f) - quadratic_gradient(points[p])).cwiseAbs().maxCoeff(), 0.0, 1e-10) << name;
+          EXPECT_NEAR(laplacian(t, p, f), 2.0 * quadratic_coefficients().trace(), 1e-10) << name;
+        }
+      }
+    }
+  }
+}
 
 // --- degenerate neighbourhoods ------------------------------------------------------
 
