@@ -47,17 +47,20 @@ std::array<int, 3> stencil_reach(const CellList& cells, const SearchSupport& sup
   return reach;
 }
 
+// Rows after which the neighbour array is reserved from their mean length.
+constexpr int kSampleRows = 1000;
+
 // The candidate loop, specialised per shape so that the membership test is inlined.
 // `inside(r)` decides membership of r = x_particle - x_point. Candidates are written
 // without a branch (the test result advances the write position), because with about
-// one candidate in four accepted a branch would be mispredicted often.
-constexpr int kSampleRows = 1000;
-
+// one candidate in six accepted a branch would be mispredicted often.
 template <class Inside>
-NeighbourList search(const CellList& cells, const Vec3* points, int num_points,
-                     const std::array<int, 3>& reach, Inside inside) {
-  NeighbourList list;
-  list.offsets.assign(1, 0);
+void search(const CellList& cells, const Vec3* points, int num_points, const std::array<int, 3>& reach,
+            Inside inside, NeighbourList& list) {
+  // clear() keeps the capacity: a rebuilt list reuses its memory (no page faults).
+  list.offsets.clear();
+  list.offsets.push_back(0);
+  list.neighbours.clear();
   list.offsets.reserve(static_cast<std::size_t>(num_points) + 1);
   const auto& dims = cells.dims();
   const auto& start = cells.cell_start();
@@ -98,7 +101,6 @@ NeighbourList search(const CellList& cells, const Vec3* points, int num_points,
       list.neighbours.reserve(static_cast<std::size_t>(1.1 * static_cast<double>(list.neighbours.size()) /
                                                        (p + 1) * num_points));
   }
-  return list;
 }
 
 }  // namespace
@@ -118,23 +120,33 @@ bool SearchSupport::contains(const Vec3& r) const {
   return false;
 }
 
-NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
-                              const SearchSupport& support) {
+void find_neighbours(const CellList& cells, const Vec3* points, int num_points, const SearchSupport& support,
+                     NeighbourList& out) {
   check_support(support, "find_neighbours");
   const auto reach = stencil_reach(cells, support);
   if (support.shape == SupportShape::Box) {
     const Vec3 a = support.radius;
-    return search(cells, points, num_points, reach, [a](const Vec3& r) {
-      // & rather than && : no branches in the candidate loop.
-      return (std::abs(r.x()) < a.x()) & (std::abs(r.y()) < a.y()) & (std::abs(r.z()) < a.z());
-    });
-  }
-  if (is_sphere(support)) {
+    search(
+        cells, points, num_points, reach,
+        [a](const Vec3& r) {
+          // & rather than && : no branches in the candidate loop.
+          return (std::abs(r.x()) < a.x()) & (std::abs(r.y()) < a.y()) & (std::abs(r.z()) < a.z());
+        },
+        out);
+  } else if (is_sphere(support)) {
     const double a2 = support.radius.x() * support.radius.x();
-    return search(cells, points, num_points, reach, [a2](const Vec3& r) { return r.squaredNorm() < a2; });
+    search(cells, points, num_points, reach, [a2](const Vec3& r) { return r.squaredNorm() < a2; }, out);
+  } else {
+    const SearchSupport s = support;
+    search(cells, points, num_points, reach, [s](const Vec3& r) { return s.contains(r); }, out);
   }
-  const SearchSupport s = support;
-  return search(cells, points, num_points, reach, [s](const Vec3& r) { return s.contains(r); });
+}
+
+NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
+                              const SearchSupport& support) {
+  NeighbourList list;
+  find_neighbours(cells, points, num_points, support, list);
+  return list;
 }
 
 NeighbourList find_neighbours(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,
@@ -157,7 +169,7 @@ const NeighbourList& NeighbourSearch::build(const ParticleSet& ps) {
   const auto& x = ps.position();
   const SearchSupport searched = search_support();
   const CellList cells(x.data(), ps.num_local(), searched.radius / kCellsPerRadius);
-  list_ = find_neighbours(cells, x.data(), ps.num_owned(), searched);
+  find_neighbours(cells, x.data(), ps.num_owned(), searched, list_);
   built_positions_.assign(x.begin(), x.begin() + ps.num_owned());
   built_ = true;
   return list_;

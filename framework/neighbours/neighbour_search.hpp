@@ -54,6 +54,9 @@ struct SearchSupport {
 /// Throws ispg::Error on a non-finite point or a non-positive radius.
 NeighbourList find_neighbours(const CellList& cells, const Vec3* points, int num_points,
                               const SearchSupport& support);
+/// The same into `out`, reusing its memory (a rebuilt list then causes no page faults).
+void find_neighbours(const CellList& cells, const Vec3* points, int num_points, const SearchSupport& support,
+                     NeighbourList& out);
 
 /// Convenience: bins all of `particles`, then searches around every one of `points`.
 NeighbourList find_neighbours(const std::vector<Vec3>& particles, const std::vector<Vec3>& points,

@@ -105,6 +105,22 @@ TEST(NeighbourSearch, CellsSmallerThanTheRadiusWidenTheStencil) {
   for (int p = 0; p < 5000; ++p) ASSERT_EQ(row(list, p), expected[p]) << "point " << p;
 }
 
+TEST(NeighbourSearch, ReusedOutputListIsOverwrittenAndReachCoversTheSupport) {
+  const auto x = random_cloud(2000, Vec3::Zero(), Vec3::Ones(), 20);
+  const SearchSupport wide = SearchSupport::sphere(0.12), narrow = SearchSupport::box(Vec3(0.05, 0.03, 0.04));
+  const CellList cells(x.data(), 2000, Vec3::Constant(0.12));
+  NeighbourList out;
+  find_neighbours(cells, x.data(), 2000, wide, out);
+  find_neighbours(cells, x.data(), 1500, narrow, out);
+  const auto expected = brute_force(x, std::vector<Vec3>(x.begin(), x.begin() + 1500), narrow);
+  ASSERT_EQ(out.num_points(), 1500);
+  for (int p = 0; p < 1500; ++p) ASSERT_EQ(row(out, p), expected[p]);
+  // reach(): the farthest point of the support, the halo cutoff it needs.
+  EXPECT_DOUBLE_EQ(narrow.reach(), std::sqrt(0.05 * 0.05 + 0.03 * 0.03 + 0.04 * 0.04));
+  EXPECT_DOUBLE_EQ(wide.reach(), 0.12);
+  EXPECT_DOUBLE_EQ((SearchSupport{SupportShape::Ellipsoid, Vec3(0.1, 0.3, 0.2)}.reach()), 0.3);
+}
+
 TEST(NeighbourSearch, EveryParticleListsItself) {
   const auto x = random_cloud(500, Vec3::Zero(), Vec3::Ones(), 4);
   const NeighbourList list = find_neighbours(x, x, SearchSupport::sphere(0.05));
