@@ -4,3 +4,7 @@
 # quadratic basis, box and spherical cubic spline, 30^3 lattice.
 add_executable(bench_shape_function_cost shape_function_cost.cpp)
 target_link_libraries(bench_shape_function_cost PRIVATE ispg_framework ispg_warnings)
+
+# Neighbour search: cell list build + query at 1e5/1e6 particles, unsorted vs cell-sorted.
+add_executable(bench_neighbour_search neighbour_search.cpp)
+target_link_libraries(bench_neighbour_search PRIVATE ispg_framework ispg_warnings)
