@@ -8,3 +8,7 @@ target_link_libraries(bench_shape_function_cost PRIVATE ispg_framework ispg_warn
 # Neighbour search: cell list build + query at 1e5/1e6 particles, unsorted vs cell-sorted.
 add_executable(bench_neighbour_search neighbour_search.cpp)
 target_link_libraries(bench_neighbour_search PRIVATE ispg_framework ispg_warnings)
+
+# Linear solvers: iterations and seconds per configuration, with and without preconditioner reuse.
+add_executable(bench_solver_iterations solver_iterations.cpp)
+target_link_libraries(bench_solver_iterations PRIVATE ispg_framework ispg_warnings)
