@@ -129,18 +129,20 @@ void check_preconditioner_parameters(const std::string& where, const LinearSolve
 // MueLu defaults, and why.
 // - Coarse solver. MueLu's default coarse solver is Amesos2's KLU2, and on this platform
 //   (Debian 12, Trilinos 13.2) KLU2 returns a wrong solution when the coarse matrix is spread
-//   over more than one rank: CG + MueLu with MueLu's defaults stalls on 2 ranks (see
-//   docs / platform notes). A few symmetric Gauss-Seidel sweeps on the coarsest level instead
-//   keep the V-cycle symmetric (CG needs that), work on any number of ranks, and cost little
-//   because the coarsest level is small ("coarse: max size").
-// - Smoother: symmetric Gauss-Seidel (Ifpack2's relaxation default is Jacobi, which smooths the
-//   7-point Laplacian's highest modes poorly and is not what CG wants either).
+//   over more than one rank. Measured with benchmarks/solver_iterations.cpp (7-point
+//   Laplacian, tolerance 1e-8): CG + MueLu with coarse KLU2 takes 7 iterations at 1 rank but
+//   68-85 at 2 ranks (20^3) and 40 (40^3). Four symmetric Gauss-Seidel sweeps on the coarsest
+//   level instead take 8 at 1 rank and 8-9 at 2 ranks, keep the V-cycle symmetric (CG needs
+//   that), work on any number of ranks, and cost little because the coarsest level is small
+//   ("coarse: max size"). Coarse ILUT: 8-12 iterations.
+// - Smoother: symmetric Gauss-Seidel, one sweep. Ifpack2's relaxation default, Jacobi, took
+//   24-25 CG iterations against 8-9.
 // - Reuse: with reuse_preconditioner, "reuse: type" RP keeps the aggregates and the smoothed
 //   prolongator P (and R = P^T) of the first setup; a refresh recomputes only the Galerkin
 //   products R A P and the smoothers. That is right for matrices whose graph is fixed and whose
 //   values change smoothly (particle operators between neighbour-list rebuilds).
 // - Repartitioning is off unless the muelu sublist sets "repartition: enable": at 1-2 ranks it
-//   did not reduce iterations (8 with or without, 20^3 and 40^3 Laplacian, see
+//   did not reduce CG iterations (8-9 with or without, 20^3 and 40^3 Laplacian, see
 //   benchmarks/solver_iterations.cpp) and it costs a Zoltan2 call per setup; it pays at many
 //   ranks, where coarse levels spread thinly. When enabled, Zoltan2 partitions by the
 //   coordinates given to LinearSolver::set_coordinates. The platform's other workaround,
