@@ -22,6 +22,7 @@
 
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/linalg/linear_solver.hpp"
+#include "framework/linalg/solver_parameters.hpp"
 #include "framework/parallel/runtime.hpp"
 
 namespace {

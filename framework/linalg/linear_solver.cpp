@@ -10,6 +10,7 @@
 
 #include "framework/core/error.hpp"
 #include "framework/linalg/preconditioner.hpp"
+#include "framework/linalg/solver_parameters.hpp"
 #include "framework/linalg/tpetra_backend.hpp"
 
 namespace ispg {

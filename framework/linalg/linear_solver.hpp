@@ -7,8 +7,6 @@
 //   ispg::LinearSolver pressure("pressure", p);          // validates p (ispg::Error on a typo)
 //   ispg::SolveReport r = pressure.solve(A, b, x);        // x: initial guess in, solution out
 //   log(r.to_string());
-#include <Teuchos_ParameterList.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,9 +14,17 @@
 #include "framework/core/types.hpp"
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/linalg/solve_report.hpp"
-#include "framework/linalg/solver_parameters.hpp"
+
+// Declared only: a file that builds or reads parameter lists includes
+// <Teuchos_ParameterList.hpp> (or framework/linalg/solver_parameters.hpp) itself, and this
+// header stays cheap for the physics modules that only solve.
+namespace Teuchos {
+class ParameterList;
+}
 
 namespace ispg {
+
+struct LinearSolverSettings;  // framework/linalg/solver_parameters.hpp
 
 class LinearSolver {
  public:

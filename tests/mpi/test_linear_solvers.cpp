@@ -25,6 +25,7 @@
 #include "framework/core/error.hpp"
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/linalg/linear_solver.hpp"
+#include "framework/linalg/solver_parameters.hpp"
 
 namespace {
 
