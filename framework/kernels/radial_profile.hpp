@@ -32,11 +32,13 @@ struct ProfileDerivatives {
 template <class Profile, int Order>
 inline KernelDerivatives evaluate_spherical(const Vec3& r, const Vec3& a) {
   KernelDerivatives d;
-  const Vec3 inv_a2 = a.cwiseProduct(a).cwiseInverse();
+  const Vec3 inv_a = a.cwiseInverse();
+  const Vec3 inv_a2 = inv_a.cwiseProduct(inv_a);
   const Vec3 s = r.cwiseProduct(inv_a2);
   const double z2 = s.dot(r);
   if (!(z2 < 1.0)) return d;
-  const double c = 1.0 / (Profile::kBallIntegral * a.prod());
+  constexpr double inv_integral = 1.0 / Profile::kBallIntegral;
+  const double c = inv_integral * inv_a.prod();
   const double z = std::sqrt(z2);
   if constexpr (Order == 0) {
     d.value = c * Profile::value(z);
@@ -60,15 +62,17 @@ inline KernelDerivatives evaluate_box(const Vec3& r, const Vec3& a) {
   KernelDerivatives d;
   if (!inside_box_support(r, a)) return d;
   constexpr double line = Profile::kLineIntegral;
-  const double c = 1.0 / (line * line * line * a.prod());
+  constexpr double inv_integral = 1.0 / (line * line * line);
+  const Vec3 inv_a = a.cwiseInverse();
+  const double c = inv_integral * inv_a.prod();
   if constexpr (Order == 0) {
-    d.value = c * Profile::value(std::abs(r.x()) / a.x()) * Profile::value(std::abs(r.y()) / a.y()) *
-              Profile::value(std::abs(r.z()) / a.z());
+    d.value = c * Profile::value(std::abs(r.x()) * inv_a.x()) * Profile::value(std::abs(r.y()) * inv_a.y()) *
+              Profile::value(std::abs(r.z()) * inv_a.z());
   } else {
     double w[3], dw[3], d2w[3];
     for (int i = 0; i < 3; ++i) {
-      const ProfileDerivatives p = Profile::derivatives(std::abs(r[i]) / a[i]);
-      const double inv_a2 = 1.0 / (a[i] * a[i]);
+      const ProfileDerivatives p = Profile::derivatives(std::abs(r[i]) * inv_a[i]);
+      const double inv_a2 = inv_a[i] * inv_a[i];
       w[i] = p.w;
       dw[i] = p.dw_over_z * r[i] * inv_a2;
       d2w[i] = p.d2w * inv_a2;
