@@ -14,6 +14,8 @@
 
 #include "framework/core/error.hpp"
 #include "framework/linalg/tpetra_backend.hpp"
+#include "framework/parallel/collective_error.hpp"
+#include "framework/parallel/communicator.hpp"
 
 // Why owned + overlapping row maps with one Export(ADD), and not Tpetra's nonlocal insertion
 // (sumIntoGlobalValues on a row the rank does not own, then globalAssemble()):
@@ -58,23 +60,11 @@ void sort_unique(std::vector<GlobalId>& ids) {
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
 }
 
-/// Throws the same ispg::Error on every rank if any rank has a message (collective), so a
-/// bad id found on one rank cannot leave the others waiting in the next collective call.
-void throw_if_any_rank_failed(MPI_Comm comm, const std::string& local_message) {
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  const int mine = local_message.empty() ? size : rank;
-  int first_failing = size;
-  MPI_Allreduce(&mine, &first_failing, 1, MPI_INT, MPI_MIN, comm);
-  if (first_failing == size) return;
-  int length = static_cast<int>(local_message.size());
-  MPI_Bcast(&length, 1, MPI_INT, first_failing, comm);
-  std::string message = local_message;
-  message.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(message.data(), length, MPI_CHAR, first_failing, comm);
-  throw Error("DistributedMatrix (rank " + std::to_string(first_failing) + "): " + message);
+/// Collective: the same ispg::Error on every rank if any rank found a problem, so a bad id
+/// found on one rank cannot leave the others waiting in the next collective call.
+void throw_if_any_rank_failed(MPI_Comm comm, const std::string& local_problem) {
+  throw_if_any_rank(local_problem.empty() ? local_problem : "DistributedMatrix: " + local_problem,
+                    Communicator(comm));
 }
 
 }  // namespace
