@@ -106,6 +106,9 @@ void write_block(hid_t file, const std::string& path, const std::string& dataset
   Id dset(checked(H5Dcreate2(file, dataset.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                   "create dataset '" + dataset + "'", path),
           H5Dclose);
+  // A dataset with no rows has no storage: a collective write to it fails in HDF5 1.10
+  // ("addr overflow"), and there is nothing to write.
+  if (block.global == 0) return;
   BlockSpaces spaces = block_spaces(dset.get(), columns, block, "'" + dataset + "'", path);
   Id dxpl = collective_transfer(path);
   // HDF5 rejects a null buffer even for an empty selection in some versions.
@@ -139,6 +142,7 @@ void read_block(hid_t file, const std::string& path, const std::string& dataset,
                                                     std::to_string(columns) + " columns";
     throw Error("HDF5: dataset '" + dataset + "' in file '" + path + "' is " + found + "; expected " + expected);
   }
+  if (block.global == 0) return;  // nothing stored, nothing to read (see write_block)
   BlockSpaces spaces = block_spaces(dset.get(), columns, block, "'" + dataset + "'", path);
   Id dxpl = collective_transfer(path);
   char dummy = 0;
