@@ -130,7 +130,6 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
     Matrix moment = Matrix::Zero();
     for (int j = 0; j < m; ++j) {
       s.p[j] = Poly::evaluate(s.offset[j].cwiseProduct(inv_h));
-      // Column by column: Eigen's general outer product is not inlined for N = 10.
       moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
     }
     const double rcond = SmallSpdInverse<N>::invert(moment, inverse);

@@ -15,8 +15,9 @@
 // reproduces linear fields and their gradients exactly, and the quadratic basis quadratic
 // fields with gradients and Hessians.
 //
-// Each evaluation point is one small dense Cholesky solve with fixed-size Eigen matrices
-// (4x4 or 10x10); nothing is allocated per point.
+// Each evaluation point is one small dense Cholesky inversion with fixed-size Eigen
+// matrices (4x4 or 10x10) and 1 + 3 + 6 right-hand sides; nothing is allocated per point.
+// Kernel evaluation is inlined through one dispatch per call (kernels/kernel_dispatch.hpp).
 #include <vector>
 
 #include "framework/core/types.hpp"
