@@ -1,0 +1,156 @@
+// Checkpoint and restart of the full state: a run restarted from a checkpoint halfway
+// reproduces the uninterrupted run bit for bit (same rank count), and a blown-up run
+// stops with a clear message after saving the last good state.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "framework/core/error.hpp"
+#include "framework/output/checkpoint.hpp"
+#include "framework/output/json.hpp"
+#include "framework/params/declare.hpp"
+#include "framework/params/case_file.hpp"
+#include "framework/params/validate.hpp"
+#include "framework/run/case_schema.hpp"
+#include "framework/run/run_output.hpp"
+#include "framework/run/simulation.hpp"
+#include "framework/run/time_loop.hpp"
+#include "physics/registry.hpp"
+
+namespace ispg {
+namespace {
+
+const std::string kCase = std::string(ISPG_SOURCE_DIR) + "/tests/cases/diffusion_periodic.yaml";
+
+std::string scratch(const std::string& name) {
+  return std::string(ISPG_BINARY_DIR) + "/test_output/restart/np" +
+         std::to_string(Communicator().size()) + "/" + name;
+}
+
+// Final state by global id: position and temperature.
+using State = std::map<long long, std::array<double, 4>>;
+
+State run(const RunOptions& options, long* final_step = nullptr) {
+  Communicator comm;
+  auto input = params::read_case_file(options.case_file);
+  const auto valid = case_valid_parameters(module_registry());
+  params::apply_overrides(input, valid, options.overrides);
+  params::validate_and_fill(input, valid, {options.case_file, ISPG_SOURCE_DIR});
+  Simulation sim(input, comm, module_registry(), options.restart_file);
+  RunOutput output(options.output_dir, false, 4, comm);
+  TimeLoop(sim, output, options).run();
+  if (final_step) *final_step = sim.step();
+  const auto& ps = sim.particles();
+  const auto& T = ps.scalar(ScalarFieldId{ps.find_field("temperature")});
+  // Gather the whole state on every rank for the comparison.
+  std::vector<double> mine;
+  for (int i = 0; i < ps.num_owned(); ++i) {
+    mine.insert(mine.end(), {double(ps.global_id()[i]), ps.position()[i].x(), ps.position()[i].y(),
+                             ps.position()[i].z(), T[i]});
+  }
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm.size()), displs(comm.size(), 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm.raw());
+  for (int r = 1; r < comm.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm.raw());
+  State s;
+  for (std::size_t k = 0; k < all.size(); k += 5)
+    s[static_cast<long long>(all[k])] = {all[k + 1], all[k + 2], all[k + 3], all[k + 4]};
+  return s;
+}
+
+TEST(Restart, RestartedRunReproducesTheUninterruptedOneBitForBit) {
+  RunOptions full;
+  full.case_file = kCase;
+  full.output_dir = scratch("uninterrupted");
+  full.progress = "none";
+  long steps = 0;
+  const State reference = run(full, &steps);
+  ASSERT_EQ(steps, 10);
+
+  const std::string checkpoint = full.output_dir + "/checkpoints/checkpoint_000005.h5";
+  ASSERT_TRUE(std::filesystem::exists(checkpoint)) << checkpoint;
+  RunOptions resumed = full;
+  resumed.output_dir = scratch("restarted");
+  resumed.restart_file = checkpoint;
+  long resumed_steps = 0;
+  const State restarted = run(resumed, &resumed_steps);
+  EXPECT_EQ(resumed_steps, 10);
+
+  ASSERT_EQ(reference.size(), restarted.size());
+  int differing = 0;
+  for (const auto& [id, values] : reference) {
+    const auto& other = restarted.at(id);
+    for (int c = 0; c < 4; ++c) differing += values[c] != other[c];
+  }
+  EXPECT_EQ(differing, 0) << "values that differ between the uninterrupted and the restarted run";
+
+  // The restarted run's summary counts all 10 steps and only the 5 it took itself.
+  const auto summary = read_json_file(resumed.output_dir + "/summary.json");
+  EXPECT_EQ(summary.at("steps").as_number(), 10);
+  EXPECT_EQ(summary.at("steps_this_run").as_number(), 5);
+}
+
+// A module that breaks the state on purpose: at step `at_step` it writes NaN into the
+// temperature of one particle, as a diverging solver would.
+class NanInjector : public Module {
+ public:
+  static Teuchos::ParameterList valid_parameters() {
+    Teuchos::ParameterList v;
+    params::add_integer(v, "at_step", 3, "Step after which the NaN appears", 1);
+    return v;
+  }
+  NanInjector(const Teuchos::ParameterList& p, Simulation&) : at_step_(p.get<int>("at_step")) {}
+  std::vector<Stage> stages() const override { return {Stage::EndStep}; }
+  void run(Stage, Simulation& sim) override {
+    auto& ps = sim.particles();
+    if (sim.step() + 1 == at_step_ && ps.num_owned() > 0 && sim.comm().is_root())
+      ps.scalar(ScalarFieldId{ps.find_field("temperature")})[0] = std::nan("");
+  }
+
+ private:
+  int at_step_;
+};
+
+TEST(Restart, BlowUpStopsWithMessageAndSavesTheLastGoodState) {
+  ModuleRegistry registry = module_registry();
+  registry.push_back({"nan_injector", "test module", &NanInjector::valid_parameters, &create_module<NanInjector>});
+  Communicator comm;
+  auto input = params::read_case_file(kCase);
+  const auto valid = case_valid_parameters(registry);
+  params::apply_overrides(input, valid, {"output.checkpoint_every=0"});
+  input.sublist("modules").sublist("nan_injector").set("at_step", 3);
+  params::validate_and_fill(input, valid, {kCase, ISPG_SOURCE_DIR});
+  const std::string dir = scratch("blow_up");
+  if (comm.is_root()) std::filesystem::remove_all(dir);  // one rank: concurrent removal races
+  comm.barrier();
+  Simulation sim(input, comm, registry);
+  RunOutput output(dir, false, 2, comm);
+  RunOptions options;
+  options.progress = "none";
+  std::string message;
+  try {
+    TimeLoop(sim, output, options).run();
+  } catch (const InstabilityError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the run should have stopped as unstable";
+  EXPECT_NE(message.find("temperature"), std::string::npos) << message;
+  EXPECT_NE(message.find("step 3"), std::string::npos) << message;
+  EXPECT_NE(message.find("last good state (step 2"), std::string::npos) << message;
+  const auto summary = read_json_file(dir + "/summary.json");
+  EXPECT_EQ(summary.at("status").as_string(), "unstable");
+  // The last good state (step 2) is on disk as a checkpoint; nothing of step 3 is.
+  const auto checkpoints = list_checkpoints(dir + "/checkpoints");
+  ASSERT_EQ(checkpoints.size(), 1u);
+  EXPECT_EQ(read_checkpoint_header(checkpoints.front(), comm).step, 2);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/particles/step_000002.h5"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/particles/step_000003.h5"));
+}
+
+}  // namespace
+}  // namespace ispg
