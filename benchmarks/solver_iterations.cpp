@@ -210,6 +210,21 @@ int main(int argc, char** argv) {
     const Grid g(n);
     std::vector<ispg::Vec3> positions;
     for (long long node : g.owned_nodes) positions.push_back(g.position(node));
+    {
+      // Assembly cost: graph build (pattern, owner checks, Export plan) and one value refill
+      // (zero, local sums, Export-ADD, fillComplete), max over ranks.
+      DistributedMatrix A(MPI_COMM_WORLD, g.owned_ids);
+      double t0 = MPI_Wtime();
+      declare_pattern(g, A);
+      double t1 = MPI_Wtime();
+      assemble(g, A, unit);
+      double t2 = MPI_Wtime();
+      double local[2] = {t1 - t0, t2 - t1}, times[2];
+      MPI_Allreduce(local, times, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+      if (rank == 0)
+        std::printf("%-6d assembly: end_pattern %.4f s, refill %.4f s (%lld rows, %lld nonzeros)\n", n, times[0],
+                    times[1], A.global_rows(), A.global_nonzeros());
+    }
     for (const Configuration& c : configurations()) {
       Sample first, reuse_on, reuse_off;
       for (const bool reuse : {true, false}) {

@@ -17,20 +17,22 @@
 #include "framework/parallel/collective_error.hpp"
 #include "framework/parallel/communicator.hpp"
 
-// Why owned + overlapping row maps with one Export(ADD), and not Tpetra's nonlocal insertion
-// (sumIntoGlobalValues on a row the rank does not own, then globalAssemble()):
-//  - the overlapping graph, the owned graph and the Export plan are built once in
-//    end_pattern() and reused by every refill; globalAssemble() builds a new nonlocal map,
-//    matrix and Export (all collective, with a directory lookup) on every fill;
-//  - add() stays purely local and can check each entry against the overlapping graph, so
-//    "entry not in the pattern" is reported where it happens (row and column id);
-//  - with a static graph, globalAssemble() silently ignores (row, column) pairs that are not
-//    in the graph (Tpetra 13.2 documentation of sumIntoGlobalValues); here they are errors;
+// Why owned rows + "shared" rows (rows this rank contributes to but does not own) with one
+// Export(ADD), and not Tpetra's nonlocal insertion (sumIntoGlobalValues on a row the rank
+// does not own, then globalAssemble()):
+//  - the shared graph, the owned graph and the Export plan are built once in end_pattern()
+//    and reused by every refill; globalAssemble() builds a new nonlocal map, matrix and
+//    Export (all collective, with a directory lookup) on every fill;
+//  - add() stays purely local and checks each entry against the graph, so "entry not in the
+//    pattern" is reported where it happens (row and column id); with a static graph,
+//    globalAssemble() silently ignores (row, column) pairs that are not in the graph (Tpetra
+//    13.2 documentation of sumIntoGlobalValues);
 //  - the ids that have no owner are found once, collectively, in end_pattern(), and reported
 //    on every rank instead of hanging or silently dropping contributions.
-// The cost is one overlapping copy of the values, i.e. the owned rows are copied once per
-// end_fill() ("same" ids of the Export: the overlap map lists the owned ids first, in the
-// same order, so that copy is a contiguous local copy and only shared rows are sent).
+// Owned rows are summed straight into the owned matrix and only the shared rows travel
+// (Nalu-Wind's owned / shared-not-owned split). A first version summed every row into one
+// overlapping matrix (owned ids first) and exported all of it: the Export's local copy of the
+// owned rows cost 130 ms per refill at 64,000 rows, against 70 ms for all the add() calls.
 
 namespace ispg {
 
@@ -82,10 +84,10 @@ struct DistributedMatrix::Impl {
   std::vector<std::vector<GlobalId>> owned_pattern;
   std::unordered_map<GlobalId, std::vector<GlobalId>> shared_pattern;
 
-  // Built by end_pattern(): the overlapping matrix every rank sums into, the owned matrix
-  // the solvers see, and the plan that adds the first into the second.
-  Teuchos::RCP<const TpetraMap> overlap_map;
-  Teuchos::RCP<TpetraMatrix> overlap_matrix;
+  // Built by end_pattern(): the owned matrix the solvers see (owned rows are summed into it
+  // directly), the matrix of shared rows, and the plan that adds the second into the first.
+  Teuchos::RCP<const TpetraMap> shared_map;
+  Teuchos::RCP<TpetraMatrix> shared_matrix;
   Teuchos::RCP<TpetraMatrix> owned_matrix;
   Teuchos::RCP<const TpetraExport> exporter;
 
@@ -104,7 +106,7 @@ struct DistributedMatrix::Impl {
 
   void build_graph();
   std::string check_that_every_id_has_an_owner() const;
-  std::string describe_missing_entry(GlobalId row, const GlobalId* cols, int n) const;
+  std::string describe_missing_entry(const TpetraMatrix& matrix, GlobalId row, const GlobalId* cols, int n) const;
 };
 
 DistributedMatrix::DistributedMatrix(MPI_Comm comm, const std::vector<GlobalId>& owned_rows)
@@ -142,8 +144,8 @@ void DistributedMatrix::begin_pattern() {
   Impl& m = *impl_;
   m.owned_pattern.assign(m.owned_rows.size(), {});
   m.shared_pattern.clear();
-  m.overlap_map = Teuchos::null;
-  m.overlap_matrix = Teuchos::null;
+  m.shared_map = Teuchos::null;
+  m.shared_matrix = Teuchos::null;
   m.owned_matrix = Teuchos::null;
   m.exporter = Teuchos::null;
   m.state = Impl::State::building_pattern;
@@ -213,33 +215,48 @@ void DistributedMatrix::Impl::build_graph() {
 
   throw_if_any_rank_failed(comm, check_that_every_id_has_an_owner());
 
-  // Overlap map: the owned ids first, in the owned order, so that they are the Export's
-  // "same" ids (copied without packing); then the rows this rank contributes to but does not own.
-  std::vector<GlobalId> overlap_ids = owned_rows;
-  overlap_ids.insert(overlap_ids.end(), shared_rows.begin(), shared_rows.end());
-  overlap_map = make_map(overlap_ids, teuchos_comm);
-
-  std::vector<std::size_t> row_lengths;
-  row_lengths.reserve(overlap_ids.size());
-  for (const auto& cols : owned_pattern) row_lengths.push_back(cols.size());
-  for (GlobalId row : shared_rows) row_lengths.push_back(shared_pattern[row].size());
-  auto overlap_graph = Teuchos::rcp(new TpetraGraph(
-      overlap_map, Teuchos::ArrayView<const std::size_t>(row_lengths.data(),
-                                                         static_cast<int>(row_lengths.size()))));
-  auto insert_row = [&](GlobalId row, const std::vector<GlobalId>& cols) {
-    overlap_graph->insertGlobalIndices(row, static_cast<TpetraLO>(cols.size()), cols.data());
+  auto make_graph = [](const Teuchos::RCP<const TpetraMap>& rows, const std::vector<std::size_t>& lengths) {
+    return Teuchos::rcp(new TpetraGraph(
+        rows, Teuchos::ArrayView<const std::size_t>(lengths.data(), static_cast<int>(lengths.size()))));
   };
-  for (std::size_t i = 0; i < owned_rows.size(); ++i) insert_row(owned_rows[i], owned_pattern[i]);
-  for (GlobalId row : shared_rows) insert_row(row, shared_pattern[row]);
-  overlap_graph->fillComplete(owned_map, owned_map);
+  auto insert_row = [](TpetraGraph& graph, GlobalId row, const std::vector<GlobalId>& cols) {
+    graph.insertGlobalIndices(row, static_cast<TpetraLO>(cols.size()), cols.data());
+  };
 
-  exporter = Teuchos::rcp(new TpetraExport(overlap_map, owned_map));
-  // The owned graph is the union of every rank's pattern for each owned row.
-  Teuchos::RCP<const TpetraGraph> const_overlap = overlap_graph;
-  Teuchos::RCP<TpetraGraph> owned_graph =
-      Tpetra::exportAndFillCompleteCrsGraph<TpetraGraph>(const_overlap, *exporter, owned_map, owned_map);
+  // The shared rows and the plan that sends them to their owners.
+  shared_map = make_map(shared_rows, teuchos_comm);
+  std::vector<std::size_t> lengths;
+  for (GlobalId row : shared_rows) lengths.push_back(shared_pattern[row].size());
+  auto shared_graph = make_graph(shared_map, lengths);
+  for (GlobalId row : shared_rows) insert_row(*shared_graph, row, shared_pattern[row]);
+  shared_graph->fillComplete(owned_map, owned_map);
+  exporter = Teuchos::rcp(new TpetraExport(shared_map, owned_map));
 
-  overlap_matrix = Teuchos::rcp(new TpetraMatrix(overlap_graph));
+  // The pattern other ranks contribute to this rank's rows, merged into the owned pattern:
+  // the owned graph is the union over ranks, allocated exactly.
+  Teuchos::RCP<const TpetraGraph> const_shared = shared_graph;
+  Teuchos::RCP<TpetraGraph> received =
+      Tpetra::exportAndFillCompleteCrsGraph<TpetraGraph>(const_shared, *exporter, owned_map, owned_map);
+  const auto received_rows = received->getRowMap();
+  const auto received_cols = received->getColMap();
+  for (std::size_t i = 0; i < received_rows->getNodeNumElements(); ++i) {
+    const auto local = static_cast<TpetraLO>(i);
+    typename TpetraGraph::local_inds_host_view_type cols;
+    received->getLocalRowView(local, cols);
+    if (cols.extent(0) == 0) continue;
+    const TpetraLO owned_local = owned_map->getLocalElement(received_rows->getGlobalElement(local));
+    if (owned_local == kInvalidLO) throw Error("DistributedMatrix: internal error, received a row this rank does not own");
+    auto& target = owned_pattern[static_cast<std::size_t>(owned_local)];
+    for (std::size_t j = 0; j < cols.extent(0); ++j) target.push_back(received_cols->getGlobalElement(cols(j)));
+    sort_unique(target);
+  }
+  lengths.clear();
+  for (const auto& cols : owned_pattern) lengths.push_back(cols.size());
+  auto owned_graph = make_graph(owned_map, lengths);
+  for (std::size_t i = 0; i < owned_rows.size(); ++i) insert_row(*owned_graph, owned_rows[i], owned_pattern[i]);
+  owned_graph->fillComplete(owned_map, owned_map);
+
+  shared_matrix = Teuchos::rcp(new TpetraMatrix(shared_graph));
   owned_matrix = Teuchos::rcp(new TpetraMatrix(owned_graph));
 
   owned_pattern = {};
@@ -258,17 +275,21 @@ void DistributedMatrix::zero() {
   Impl& m = *impl_;
   if (m.state == Impl::State::no_pattern || m.state == Impl::State::building_pattern)
     m.require(Impl::State::filling, "zero");
-  if (m.state == Impl::State::complete) m.overlap_matrix->resumeFill();
-  m.overlap_matrix->setAllToScalar(0.0);
+  if (m.state == Impl::State::complete) {
+    m.owned_matrix->resumeFill();
+    m.shared_matrix->resumeFill();
+  }
+  m.owned_matrix->setAllToScalar(0.0);
+  m.shared_matrix->setAllToScalar(0.0);
   m.state = Impl::State::filling;
 }
 
-std::string DistributedMatrix::Impl::describe_missing_entry(GlobalId row, const GlobalId* cols,
-                                                           int n) const {
-  const TpetraLO local_row = overlap_map->getLocalElement(row);
-  const auto col_map = overlap_matrix->getColMap();
+std::string DistributedMatrix::Impl::describe_missing_entry(const TpetraMatrix& matrix, GlobalId row,
+                                                           const GlobalId* cols, int n) const {
+  const TpetraLO local_row = matrix.getRowMap()->getLocalElement(row);
+  const auto col_map = matrix.getColMap();
   typename TpetraGraph::local_inds_host_view_type local_cols;
-  overlap_matrix->getCrsGraph()->getLocalRowView(local_row, local_cols);
+  matrix.getCrsGraph()->getLocalRowView(local_row, local_cols);
   for (int k = 0; k < n; ++k) {
     const TpetraLO lc = col_map->getLocalElement(cols[k]);
     bool found = false;
@@ -283,24 +304,26 @@ std::string DistributedMatrix::Impl::describe_missing_entry(GlobalId row, const 
 void DistributedMatrix::add(GlobalId row, const GlobalId* cols, const double* vals, int n) {
   Impl& m = *impl_;
   m.require(Impl::State::filling, "add");
-  if (m.overlap_map->getLocalElement(row) == kInvalidLO) {
-    throw Error("DistributedMatrix::add: row " + std::to_string(row) +
-                " was not declared on this rank with add_pattern (neither owned nor in the pattern)");
+  TpetraMatrix* target = m.owned_matrix.get();
+  if (m.owned_map->getLocalElement(row) == kInvalidLO) {
+    if (m.shared_map->getLocalElement(row) == kInvalidLO) {
+      throw Error("DistributedMatrix::add: row " + std::to_string(row) +
+                  " is neither owned by this rank nor declared on it with add_pattern");
+    }
+    target = m.shared_matrix.get();
   }
-  const TpetraLO summed = m.overlap_matrix->sumIntoGlobalValues(row, static_cast<TpetraLO>(n), vals, cols,
-                                                                /*atomic=*/false);
+  const TpetraLO summed = target->sumIntoGlobalValues(row, static_cast<TpetraLO>(n), vals, cols, /*atomic=*/false);
   if (summed != static_cast<TpetraLO>(n))
-    throw Error("DistributedMatrix::add: " + m.describe_missing_entry(row, cols, n));
+    throw Error("DistributedMatrix::add: " + m.describe_missing_entry(*target, row, cols, n));
 }
 
 void DistributedMatrix::end_fill() {
   Impl& m = *impl_;
   m.require(Impl::State::filling, "end_fill");
-  m.overlap_matrix->fillComplete(m.owned_map, m.owned_map);
-  // Zeroing first makes the result independent of how the Export combines the "same" rows.
-  if (m.owned_matrix->isFillComplete()) m.owned_matrix->resumeFill();
-  m.owned_matrix->setAllToScalar(0.0);
-  m.owned_matrix->doExport(*m.overlap_matrix, *m.exporter, Tpetra::ADD);
+  m.shared_matrix->fillComplete(m.owned_map, m.owned_map);
+  // The shared map holds no owned id, so the Export has no "same" or permuted rows: every
+  // received entry is summed onto the owned values (ADD).
+  m.owned_matrix->doExport(*m.shared_matrix, *m.exporter, Tpetra::ADD);
   m.owned_matrix->fillComplete(m.owned_map, m.owned_map);
   m.state = Impl::State::complete;
 }

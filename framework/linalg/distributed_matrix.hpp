@@ -1,16 +1,17 @@
 #pragma once
 // A distributed sparse matrix over particles, assembled on a graph that is built once and
 // refilled many times. Rows and columns are particle global ids; each rank owns the rows of
-// its owned particles. Tpetra stays behind the pimpl: including this header costs nothing
-// (the Tpetra/Belos/MueLu headers take ~7 s and 0.5 GB per translation unit).
+// its owned particles. Tpetra stays behind the pimpl: this header includes no Trilinos
+// header (Tpetra/Belos/MueLu take ~7 s and 0.5 GB per translation unit).
 //
 // Two assembly forms share one code path:
 //  (a) collocation rows: the owner of particle I adds row I with the global ids of its
 //      neighbours (owned or ghost) as columns;
 //  (b) Galerkin sums over quadrature points: the owner of point K adds w_K A(I,K) B(J,K)
-//      into rows I that may be owned by another rank. Such contributions are summed locally
-//      into an overlapping ("owned + shared") copy of the matrix and sent to the owners in
-//      end_fill() by one Export with ADD combine mode (the Nalu-Wind pattern).
+//      into rows I that may be owned by another rank. Contributions to owned rows go straight
+//      into the owned matrix; those to rows owned elsewhere ("shared" rows) are summed locally
+//      and sent to the owners in end_fill() by one Export with ADD combine mode (the Nalu-Wind
+//      owned / shared-not-owned pattern; the reasons are in distributed_matrix.cpp).
 //
 // Life cycle:
 //   DistributedMatrix A(comm, owned_ids);
@@ -34,8 +35,9 @@ struct MatrixAccess;  // framework/linalg/tpetra_backend.hpp: the solver's way t
 class DistributedMatrix {
  public:
   /// Row map = `owned_rows`, in this order: entry i of every owned vector (apply(), the
-  /// solver's b and x) belongs to owned_rows[i]. Ids need not be contiguous; each id must be
-  /// owned by exactly one rank (checked, collective).
+  /// solver's b and x) belongs to owned_rows[i]. Ids need not be contiguous but must be >= 0,
+  /// and each must be owned by exactly one rank (checked, collective). A moved-from matrix
+  /// may only be destroyed or assigned to.
   DistributedMatrix(MPI_Comm comm, const std::vector<GlobalId>& owned_rows);
   ~DistributedMatrix();
   DistributedMatrix(DistributedMatrix&&) noexcept;
