@@ -38,6 +38,20 @@ JsonValue make_run_summary(Simulation& sim, const RunResult& result, double init
   }
   s["modules"] = modules;
 
+  JsonValue solvers = JsonValue::object();
+  for (const auto& [name, t] : sim.solver_totals()) {
+    JsonValue e = JsonValue::object();
+    e["solves"] = t.solves;
+    e["iterations"] = t.iterations;
+    e["max_iterations"] = t.max_iterations;
+    e["mean_iterations"] = t.solves > 0 ? double(t.iterations) / double(t.solves) : 0.0;
+    e["max_relative_residual"] = t.max_relative_residual;
+    e["not_converged"] = t.not_converged;
+    e["seconds"] = t.seconds;
+    solvers[name] = e;
+  }
+  s["solvers"] = solvers;
+
   const double volume = sim.total_volume();
   JsonValue vol = JsonValue::object();
   vol["initial"] = initial_volume;

@@ -2,6 +2,8 @@
 
 #include <Teuchos_Array.hpp>
 
+#include <algorithm>
+
 #include "framework/core/error.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/linalg/linear_solver.hpp"
@@ -117,7 +119,16 @@ LinearSolver& Simulation::solver(const std::string& name, const Teuchos::Paramet
   return *solvers_.emplace(name, std::move(solver)).first->second;
 }
 
-void Simulation::record_solve(const SolveReport& report) { solves_this_step_.push_back(report); }
+void Simulation::record_solve(const SolveReport& report) {
+  solves_this_step_.push_back(report);
+  auto& t = solver_totals_[report.solver];
+  ++t.solves;
+  t.iterations += report.iterations;
+  t.max_iterations = std::max(t.max_iterations, report.iterations);
+  t.max_relative_residual = std::max(t.max_relative_residual, report.relative_residual);
+  t.not_converged += report.converged ? 0 : 1;
+  t.seconds += report.seconds;
+}
 
 Module* Simulation::find_module(const std::string& name) {
   for (auto& slot : modules_)

@@ -29,6 +29,16 @@ struct Material {
   double kinematic_viscosity() const { return viscosity / density; }
 };
 
+/// What the solves of one named solver added up to over a run (for summary.json).
+struct SolverTotals {
+  long solves = 0;
+  long iterations = 0;
+  int max_iterations = 0;
+  double max_relative_residual = 0.0;
+  long not_converged = 0;
+  double seconds = 0.0;
+};
+
 /// A module with its name and the wall time spent in it.
 struct ModuleSlot {
   std::string name;
@@ -69,6 +79,8 @@ class Simulation {
   /// Modules report every solve here; the time loop logs it and sums iterations per step.
   void record_solve(const SolveReport& report);
   const std::vector<SolveReport>& solves_this_step() const { return solves_this_step_; }
+  /// Totals per solver over this invocation, keyed by SolveReport::solver.
+  const std::map<std::string, SolverTotals>& solver_totals() const { return solver_totals_; }
 
   // --- clock ----------------------------------------------------------------------
   double time() const { return time_; }
@@ -114,6 +126,7 @@ class Simulation {
   std::vector<ModuleSlot> modules_;
   std::map<std::string, std::unique_ptr<LinearSolver>> solvers_;
   std::vector<SolveReport> solves_this_step_;
+  std::map<std::string, SolverTotals> solver_totals_;
   Metrics metrics_;
   double time_ = 0.0;
   double dt_ = 0.0;
