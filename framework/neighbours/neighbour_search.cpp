@@ -27,8 +27,9 @@ void check_support(const SearchSupport& support, const char* who) {
 }
 
 // Cells of edge radius/2 (a 5x5x5 stencil) test 15.6 r^3 of candidates instead of
-// 27 r^3, yet measured 10-30% slower than cells of edge r (benchmarks/neighbour_search.cpp):
-// the 25 shorter ranges cost more loop overhead than the saved distance tests.
+// 27 r^3, yet measured 5-30% slower than cells of edge r at 1e5 and 1e6 particles
+// (benchmarks/neighbour_search.cpp): 25 short ranges cost more loop overhead than the
+// distance tests they save.
 constexpr double kCellsPerRadius = 1.0;
 
 bool is_sphere(const SearchSupport& support) {

@@ -11,9 +11,9 @@
 // itself a particle lists itself (r = 0). With particles of different spacing, search
 // with the largest support and let the kernel's own support test discard the rest.
 //
-// Rows list the neighbours in cell traversal order (deterministic for given positions;
-// ascending when the particles are cell-sorted x-fastest). Sorting every row costs about
-// as much as the search itself, so it is left to sort_rows() for callers that need it.
+// Rows list the neighbours in cell traversal order (deterministic for given positions,
+// not sorted). Sorting every row cost about as much as the search itself, so it is left
+// to sort_rows() for callers that need it.
 //
 // Verlet skin: NeighbourSearch searches a support enlarged by (1 + skin) and keeps the
 // list (and with it the operators' sparsity pattern) until some particle has moved more
