@@ -3,7 +3,7 @@
 #include <exception>
 #include <string>
 
-#include "framework/core/error.hpp"
+#include "framework/parallel/collective_error.hpp"
 
 namespace ispg {
 
@@ -14,15 +14,10 @@ void run_on_root(const Communicator& comm, const std::function<void()>& task) {
       task();
     } catch (const std::exception& e) {
       failure = e.what();
-      if (failure.empty()) failure = "unknown failure on rank 0";
+      if (failure.empty()) failure = "unknown failure";
     }
   }
-  long long length = static_cast<long long>(failure.size());
-  MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, comm.raw());
-  if (length == 0) return;
-  failure.resize(static_cast<std::size_t>(length));
-  MPI_Bcast(failure.data(), static_cast<int>(length), MPI_CHAR, 0, comm.raw());
-  throw Error(failure);
+  throw_if_any_rank(failure, comm);
 }
 
 }  // namespace ispg

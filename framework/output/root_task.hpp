@@ -10,7 +10,7 @@
 namespace ispg {
 
 /// Runs `task` on rank 0 only; collective. An exception from `task` is rethrown on every
-/// rank as ispg::Error with the same message.
+/// rank as ispg::Error with the same message, prefixed "rank 0: " (throw_if_any_rank).
 void run_on_root(const Communicator& comm, const std::function<void()>& task);
 
 }  // namespace ispg

@@ -180,6 +180,11 @@ TEST(Checkpoint, RoundTripsEveryFieldBitwiseAndTheHeader) {
   restored.resize_owned(1);
   restored.scalar(ScalarFieldId{restored.find_field("scratch")})[0] = 5.0;  // must be cleared
   const CheckpointHeader back = read_checkpoint(path, restored, comm);
+  // The last collective call comes before the first ASSERT: a rank that returned early
+  // would leave the others waiting.
+  const CheckpointHeader header_only = read_checkpoint_header(path, comm);
+  EXPECT_EQ(header_only.step, 42);
+  EXPECT_EQ(header_only.strings, header.strings);
 
   // Same rank count: each rank gets exactly its own slice back, in its own order.
   ASSERT_EQ(restored.num_owned(), written.num_owned());
@@ -202,10 +207,6 @@ TEST(Checkpoint, RoundTripsEveryFieldBitwiseAndTheHeader) {
     EXPECT_TRUE(same_bits(back.scalars.at(name), value)) << name;
   }
   EXPECT_EQ(back.strings, header.strings);
-
-  const CheckpointHeader header_only = read_checkpoint_header(path, comm);
-  EXPECT_EQ(header_only.step, 42);
-  EXPECT_EQ(header_only.strings, header.strings);
 }
 
 TEST(Checkpoint, LayoutMismatchNamesTheFields) {

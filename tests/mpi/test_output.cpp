@@ -309,11 +309,15 @@ TEST(ParticleOutput, ResumeKeepsStepsUpToTheRestartAndDropsLaterOnes) {
   }
   ParticleOutput restarted(dir, comm);
   restarted.resume(10);
-  ASSERT_EQ(restarted.steps().size(), 2u);
-  EXPECT_EQ(restarted.steps()[1].step, 10);
-  EXPECT_EQ(restarted.steps()[1].time, 0.01 * 10);
-  EXPECT_EQ(restarted.steps()[1].num_particles, total(counts));
-  EXPECT_EQ(restarted.steps()[1].fields.size(), 10u) << "every written field but the position";
+  // EXPECT, not ASSERT, before further collective calls: a rank that returned early
+  // would leave the others waiting in the next one.
+  EXPECT_EQ(restarted.steps().size(), 2u);
+  if (restarted.steps().size() == 2u) {
+    EXPECT_EQ(restarted.steps()[1].step, 10);
+    EXPECT_EQ(restarted.steps()[1].time, 0.01 * 10);
+    EXPECT_EQ(restarted.steps()[1].num_particles, total(counts));
+    EXPECT_EQ(restarted.steps()[1].fields.size(), 10u) << "every written field but the position";
+  }
   EXPECT_FALSE(fs::exists(restarted.step_file(20)));
   fill(particles, fields, 15, comm, counts);
   restarted.write(particles, 15, 0.15);
@@ -369,14 +373,17 @@ TEST(HistoryWriter, WritesFullPrecisionRowsAndContinuesAfterARestart) {
     std::string header;
     const auto rows = read_csv_rows(path, header);
     EXPECT_EQ(header, "time,kinetic_energy,volume");
-    ASSERT_EQ(rows.size(), 4u);
-    for (int i = 0; i < 4; ++i) {
-      ASSERT_EQ(rows[static_cast<std::size_t>(i)].size(), 3u);
-      EXPECT_EQ(rows[static_cast<std::size_t>(i)][0], 0.1 * i);
-      EXPECT_EQ(rows[static_cast<std::size_t>(i)][1], energy_at(0.1 * i)) << "17 significant digits round-trip";
+    // EXPECT, not ASSERT, before further collective calls (see above).
+    EXPECT_EQ(rows.size(), 4u);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      EXPECT_EQ(rows[i].size(), 3u);
+      if (rows[i].size() < 2) continue;
+      EXPECT_EQ(rows[i][0], 0.1 * static_cast<double>(i));
+      EXPECT_EQ(rows[i][1], energy_at(0.1 * static_cast<double>(i))) << "17 significant digits round-trip";
     }
     EXPECT_THROW(history.write_row(1.0, {1.0}), Error);
   }
+  comm.barrier();  // every rank has read the file before rank 0 changes it
   // A row cut short by a crash (no line break) must be dropped on restart.
   if (comm.is_root()) std::ofstream(path, std::ios::app) << "0.35,1.2";
   comm.barrier();
@@ -389,12 +396,14 @@ TEST(HistoryWriter, WritesFullPrecisionRowsAndContinuesAfterARestart) {
   std::string header;
   const auto rows = read_csv_rows(path, header);
   EXPECT_EQ(header, "time,kinetic_energy,volume");
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0][0], 0.0);
-  EXPECT_EQ(rows[1][0], 0.1);
-  EXPECT_EQ(rows[1][1], energy_at(0.1));
-  EXPECT_EQ(rows[2][0], 0.2);
-  EXPECT_EQ(rows[2][1], -1.0);
+  EXPECT_EQ(rows.size(), 3u);
+  if (rows.size() == 3u && rows[1].size() == 3u && rows[2].size() == 3u) {
+    EXPECT_EQ(rows[0][0], 0.0);
+    EXPECT_EQ(rows[1][0], 0.1);
+    EXPECT_EQ(rows[1][1], energy_at(0.1));
+    EXPECT_EQ(rows[2][0], 0.2);
+    EXPECT_EQ(rows[2][1], -1.0);
+  }
   comm.barrier();
 
   // A restart with other columns must not mix them into the old file.
