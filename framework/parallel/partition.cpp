@@ -140,6 +140,7 @@ Partition Partition::compute(const Vec3* x, int count, int num_parts, const Comm
         any = any || level[a].searching;
         for (int b = 0; b <= kBins; ++b)
           edges[a * (kBins + 1) + b] = level[a].lo + (level[a].hi - level[a].lo) * b / kBins;
+        edges[a * (kBins + 1) + kBins] = level[a].hi;  // exactly, whatever the rounding above
       }
       if (!any) break;
       std::vector<double> hist(2 * static_cast<std::size_t>(A) * kBins, 0.0);  // weights, then counts
