@@ -12,3 +12,7 @@ target_link_libraries(bench_neighbour_search PRIVATE ispg_framework ispg_warning
 # Linear solvers: iterations and seconds per configuration, with and without preconditioner reuse.
 add_executable(bench_solver_iterations solver_iterations.cpp)
 target_link_libraries(bench_solver_iterations PRIVATE ispg_framework ispg_warnings)
+
+# Output layer: seconds and MB/s for particle output, NaN check, checkpoint write/read at 1e5/1e6.
+add_executable(bench_output_cost output_cost.cpp)
+target_link_libraries(bench_output_cost PRIVATE ispg_framework ispg_warnings)

@@ -266,22 +266,6 @@ void Hdf5File::create_group(const std::string& group) {
         H5Gclose);
 }
 
-bool Hdf5File::exists(const std::string& object) const {
-  if (object == "/") return true;
-  // H5Lexists needs every intermediate group to exist: walk the path from the root.
-  std::string prefix;
-  std::size_t start = object.front() == '/' ? 1 : 0;
-  while (start <= object.size()) {
-    const std::size_t slash = std::min(object.find('/', start), object.size());
-    prefix += "/" + object.substr(start, slash - start);
-    const htri_t found = H5Lexists(file_, prefix.c_str(), H5P_DEFAULT);
-    if (found < 0) fail("look up '" + prefix + "'", path_);
-    if (found == 0) return false;
-    start = slash + 1;
-  }
-  return true;
-}
-
 std::vector<std::string> Hdf5File::dataset_names(const std::string& group) const {
   Id g(checked(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group '" + group + "'", path_), H5Gclose);
   Id gcpl(checked(H5Gget_create_plist(g.get()), "get the creation list of group '" + group + "'", path_),

@@ -58,7 +58,6 @@ class Hdf5File {
 
   // --- groups and links ---------------------------------------------------------------
   void create_group(const std::string& group);
-  bool exists(const std::string& object) const;
   /// Names of the datasets directly inside `group`, in creation order.
   std::vector<std::string> dataset_names(const std::string& group) const;
   DatasetShape shape(const std::string& dataset) const;
