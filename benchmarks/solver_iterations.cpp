@@ -117,6 +117,52 @@ void assemble(const Grid& g, DistributedMatrix& A, const Conductivity& k) {
   A.end_fill();
 }
 
+/// The same sums through add_local: local particle numbering = owned nodes, then ghosts.
+struct LocalNumbering {
+  std::vector<GlobalId> ids;
+  std::vector<int> of_node;  // dense over grid nodes, so the lookup costs nothing in the timing
+  explicit LocalNumbering(const Grid& g) : of_node(static_cast<std::size_t>(g.count), -1) {
+    std::vector<long long> ghosts;
+    for (long long node : g.owned_nodes) {
+      of_node[static_cast<std::size_t>(node)] = static_cast<int>(ids.size());
+      ids.push_back(g.id(node));
+      for (int d = 0; d < 6; ++d) {
+        const long long other = g.neighbour(node, d);
+        if (other >= 0 && g.owner(other) != g.rank) ghosts.push_back(other);
+      }
+    }
+    std::sort(ghosts.begin(), ghosts.end());
+    ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+    for (long long node : ghosts) {
+      of_node[static_cast<std::size_t>(node)] = static_cast<int>(ids.size());
+      ids.push_back(g.id(node));
+    }
+  }
+};
+
+void assemble_local(const Grid& g, const LocalNumbering& local, DistributedMatrix& A, const Conductivity& k) {
+  const double s = 1.0 / (g.h * g.h);
+  A.zero();
+  for (long long node : g.owned_nodes) {
+    const int self = local.of_node[static_cast<std::size_t>(node)];
+    for (int d = 0; d < 6; ++d) {
+      ispg::Vec3 mid = g.position(node);
+      mid[d / 2] += ((d % 2 == 0) ? -0.5 : 0.5) * g.h;
+      const double w = s * k(mid);
+      const long long other = g.neighbour(node, d);
+      if (other < 0) {
+        A.add_local(self, &self, &w, 1);
+      } else if (d % 2 == 1) {
+        const int cols[2] = {self, local.of_node[static_cast<std::size_t>(other)]};
+        const double a[2] = {w, -w}, b[2] = {-w, w};
+        A.add_local(cols[0], cols, a, 2);
+        A.add_local(cols[1], cols, b, 2);
+      }
+    }
+  }
+  A.end_fill();
+}
+
 struct Configuration {
   std::string label;
   Teuchos::ParameterList params;
@@ -212,18 +258,31 @@ int main(int argc, char** argv) {
     for (long long node : g.owned_nodes) positions.push_back(g.position(node));
     {
       // Assembly cost: graph build (pattern, owner checks, Export plan) and one value refill
-      // (zero, local sums, Export-ADD, fillComplete), max over ranks.
+      // (zero, local sums, Export-ADD, fillComplete) through add() and through add_local(),
+      // best of 3 refills, max over ranks. The conductivity is a constant here so that the
+      // figures are the matrix's, not std::sin's.
       DistributedMatrix A(MPI_COMM_WORLD, g.owned_ids);
+      const LocalNumbering local(g);
       double t0 = MPI_Wtime();
       declare_pattern(g, A);
       double t1 = MPI_Wtime();
-      assemble(g, A, unit);
-      double t2 = MPI_Wtime();
-      double local[2] = {t1 - t0, t2 - t1}, times[2];
-      MPI_Allreduce(local, times, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+      A.set_local_ids(local.ids);
+      double by_id = 1e30, by_local = 1e30;
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        double a = MPI_Wtime();
+        assemble(g, A, unit);
+        double b = MPI_Wtime();
+        assemble_local(g, local, A, unit);
+        double c = MPI_Wtime();
+        by_id = std::min(by_id, b - a);
+        by_local = std::min(by_local, c - b);
+      }
+      double mine[3] = {t1 - t0, by_id, by_local}, times[3];
+      MPI_Allreduce(mine, times, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
       if (rank == 0)
-        std::printf("%-6d assembly: end_pattern %.4f s, refill %.4f s (%lld rows, %lld nonzeros)\n", n, times[0],
-                    times[1], A.global_rows(), A.global_nonzeros());
+        std::printf("%-6d assembly: end_pattern %.4f s; refill with add() %.4f s, with add_local() %.4f s "
+                    "(%lld rows, %lld nonzeros)\n",
+                    n, times[0], times[1], times[2], A.global_rows(), A.global_nonzeros());
     }
     for (const Configuration& c : configurations()) {
       Sample first, reuse_on, reuse_off;

@@ -31,8 +31,9 @@
 //    on every rank instead of hanging or silently dropping contributions.
 // Owned rows are summed straight into the owned matrix and only the shared rows travel
 // (Nalu-Wind's owned / shared-not-owned split). A first version summed every row into one
-// overlapping matrix (owned ids first) and exported all of it: the Export's local copy of the
-// owned rows cost 130 ms per refill at 64,000 rows, against 70 ms for all the add() calls.
+// overlapping matrix (owned ids first) and exported all of it: Tpetra's local copy of the
+// owned rows inside that Export cost 130 ms per refill at 64,000 rows (7-point stencil), more
+// than all the add() calls; the shared-rows Export costs about 0.1 ms at 1 rank.
 
 namespace ispg {
 
@@ -91,6 +92,50 @@ struct DistributedMatrix::Impl {
   Teuchos::RCP<TpetraMatrix> owned_matrix;
   Teuchos::RCP<const TpetraExport> exporter;
 
+  // Direct access to a matrix's local values: row offsets and sorted local column indices of
+  // its (fixed) graph, copied once per pattern, and the values array, fetched again by every
+  // zero(). Summing through these skips Tpetra's per-call overhead in sumInto*Values
+  // (about 0.5 us per call in Trilinos 13.2). The Node is Serial, so the host values are the
+  // values Tpetra computes with (a Kokkos DualView over one memory space holds one array).
+  struct DirectValues {
+    std::vector<std::size_t> row_start;
+    std::vector<TpetraLO> cols;
+    double* values = nullptr;
+
+    void capture_graph(const TpetraMatrix& matrix) {
+      const auto graph = matrix.getCrsGraph()->getLocalGraphHost();
+      row_start.assign(graph.row_map.data(), graph.row_map.data() + graph.row_map.extent(0));
+      cols.assign(graph.entries.data(), graph.entries.data() + graph.entries.extent(0));
+      for (std::size_t r = 0; r + 1 < row_start.size(); ++r)
+        if (!std::is_sorted(cols.begin() + static_cast<std::ptrdiff_t>(row_start[r]),
+                            cols.begin() + static_cast<std::ptrdiff_t>(row_start[r + 1])))
+          throw Error("DistributedMatrix: internal error, Tpetra left the column indices of a row unsorted");
+    }
+    void capture_values(const TpetraMatrix& matrix) { values = matrix.getLocalMatrixHost().values.data(); }
+
+    /// Sums vals into (local_row, local_cols[k]); returns the index of the first entry that
+    /// is not in the graph, or n if all were summed.
+    int sum(TpetraLO local_row, const TpetraLO* local_cols, const double* vals, int n) const {
+      const auto first = cols.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(local_row)]);
+      const auto last = cols.begin() + static_cast<std::ptrdiff_t>(row_start[static_cast<std::size_t>(local_row) + 1]);
+      for (int k = 0; k < n; ++k) {
+        const auto it = std::lower_bound(first, last, local_cols[k]);
+        if (it == last || *it != local_cols[k]) return k;
+        values[it - cols.begin()] += vals[k];
+      }
+      return n;
+    }
+  };
+  DirectValues owned_direct, shared_direct;
+
+  // set_local_ids(): for each local particle, its row in the owned or the shared matrix
+  // (-1 if neither) and its column in each matrix (-1 if absent).
+  struct LocalTranslation {
+    std::vector<GlobalId> ids;
+    std::vector<TpetraLO> owned_row, shared_row, owned_col, shared_col;
+  } translation;
+  std::vector<TpetraLO> scratch;  // translated columns of one add/add_local call
+
   State state = State::no_pattern;
   std::uint64_t graph_version = 0;
 
@@ -148,6 +193,7 @@ void DistributedMatrix::begin_pattern() {
   m.shared_matrix = Teuchos::null;
   m.owned_matrix = Teuchos::null;
   m.exporter = Teuchos::null;
+  m.translation = {};
   m.state = Impl::State::building_pattern;
 }
 
@@ -258,6 +304,10 @@ void DistributedMatrix::Impl::build_graph() {
 
   shared_matrix = Teuchos::rcp(new TpetraMatrix(shared_graph));
   owned_matrix = Teuchos::rcp(new TpetraMatrix(owned_graph));
+  owned_direct.capture_graph(*owned_matrix);
+  shared_direct.capture_graph(*shared_matrix);
+  owned_direct.capture_values(*owned_matrix);
+  shared_direct.capture_values(*shared_matrix);
 
   owned_pattern = {};
   shared_pattern = {};
@@ -281,6 +331,8 @@ void DistributedMatrix::zero() {
   }
   m.owned_matrix->setAllToScalar(0.0);
   m.shared_matrix->setAllToScalar(0.0);
+  m.owned_direct.capture_values(*m.owned_matrix);
+  m.shared_direct.capture_values(*m.shared_matrix);
   m.state = Impl::State::filling;
 }
 
@@ -304,17 +356,84 @@ std::string DistributedMatrix::Impl::describe_missing_entry(const TpetraMatrix& 
 void DistributedMatrix::add(GlobalId row, const GlobalId* cols, const double* vals, int n) {
   Impl& m = *impl_;
   m.require(Impl::State::filling, "add");
-  TpetraMatrix* target = m.owned_matrix.get();
-  if (m.owned_map->getLocalElement(row) == kInvalidLO) {
-    if (m.shared_map->getLocalElement(row) == kInvalidLO) {
+  bool owned = true;
+  TpetraLO local_row = m.owned_map->getLocalElement(row);
+  if (local_row == kInvalidLO) {
+    owned = false;
+    local_row = m.shared_map->getLocalElement(row);
+    if (local_row == kInvalidLO) {
       throw Error("DistributedMatrix::add: row " + std::to_string(row) +
                   " is neither owned by this rank nor declared on it with add_pattern");
     }
-    target = m.shared_matrix.get();
   }
-  const TpetraLO summed = target->sumIntoGlobalValues(row, static_cast<TpetraLO>(n), vals, cols, /*atomic=*/false);
-  if (summed != static_cast<TpetraLO>(n))
-    throw Error("DistributedMatrix::add: " + m.describe_missing_entry(*target, row, cols, n));
+  const TpetraMatrix& target = owned ? *m.owned_matrix : *m.shared_matrix;
+  const auto& col_map = *target.getColMap();
+  m.scratch.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) m.scratch[static_cast<std::size_t>(k)] = col_map.getLocalElement(cols[k]);
+  const auto& direct = owned ? m.owned_direct : m.shared_direct;
+  if (direct.sum(local_row, m.scratch.data(), vals, n) != n)
+    throw Error("DistributedMatrix::add: " + m.describe_missing_entry(target, row, cols, n));
+}
+
+void DistributedMatrix::set_local_ids(const std::vector<GlobalId>& local_ids) {
+  Impl& m = *impl_;
+  if (m.state == Impl::State::no_pattern || m.state == Impl::State::building_pattern)
+    m.require(Impl::State::filling, "set_local_ids");
+  auto& t = m.translation;
+  t.ids = local_ids;
+  const std::size_t n = local_ids.size();
+  t.owned_row.assign(n, kInvalidLO);
+  t.shared_row.assign(n, kInvalidLO);
+  t.owned_col.assign(n, kInvalidLO);
+  t.shared_col.assign(n, kInvalidLO);
+  const auto owned_cols = m.owned_matrix->getColMap();
+  const auto shared_cols = m.shared_matrix->getColMap();
+  for (std::size_t p = 0; p < n; ++p) {
+    const GlobalId id = local_ids[p];
+    t.owned_row[p] = m.owned_map->getLocalElement(id);
+    t.shared_row[p] = m.shared_map->getLocalElement(id);
+    t.owned_col[p] = owned_cols->getLocalElement(id);
+    t.shared_col[p] = shared_cols->getLocalElement(id);
+    if (t.owned_row[p] == kInvalidLO && t.shared_row[p] == kInvalidLO && t.owned_col[p] == kInvalidLO &&
+        t.shared_col[p] == kInvalidLO) {
+      t = {};
+      throw Error("DistributedMatrix::set_local_ids: local particle " + std::to_string(p) + " (id " +
+                  std::to_string(id) + ") is neither owned by this rank nor in its pattern");
+    }
+  }
+}
+
+void DistributedMatrix::add_local(LocalIndex row, const LocalIndex* cols, const double* vals, int n) {
+  Impl& m = *impl_;
+  m.require(Impl::State::filling, "add_local");
+  auto& t = m.translation;
+  const auto count = static_cast<LocalIndex>(t.ids.size());
+  if (row < 0 || row >= count) {
+    throw Error("DistributedMatrix::add_local: local row " + std::to_string(row) + " outside [0, " +
+                std::to_string(count) + ") given to set_local_ids");
+  }
+  const auto r = static_cast<std::size_t>(row);
+  const bool owned = t.owned_row[r] != kInvalidLO;
+  if (!owned && t.shared_row[r] == kInvalidLO) {
+    throw Error("DistributedMatrix::add_local: row of local particle " + std::to_string(row) + " (id " +
+                std::to_string(t.ids[r]) + ") is neither owned by this rank nor declared with add_pattern");
+  }
+  const std::vector<TpetraLO>& col_of = owned ? t.owned_col : t.shared_col;
+  m.scratch.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    if (cols[k] < 0 || cols[k] >= count) {
+      throw Error("DistributedMatrix::add_local: local column " + std::to_string(cols[k]) + " outside [0, " +
+                  std::to_string(count) + ") given to set_local_ids");
+    }
+    m.scratch[static_cast<std::size_t>(k)] = col_of[static_cast<std::size_t>(cols[k])];
+  }
+  const TpetraMatrix& target = owned ? *m.owned_matrix : *m.shared_matrix;
+  const auto& direct = owned ? m.owned_direct : m.shared_direct;
+  if (direct.sum(owned ? t.owned_row[r] : t.shared_row[r], m.scratch.data(), vals, n) != n) {
+    std::vector<GlobalId> ids(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) ids[static_cast<std::size_t>(k)] = t.ids[static_cast<std::size_t>(cols[k])];
+    throw Error("DistributedMatrix::add_local: " + m.describe_missing_entry(target, t.ids[r], ids.data(), n));
+  }
 }
 
 void DistributedMatrix::end_fill() {

@@ -57,8 +57,19 @@ class DistributedMatrix {
   /// Sets every value to zero and reopens the matrix for add(); keeps the graph.
   void zero();
   /// Sums vals[0..n) into (row, cols[k]). Entries must be in the pattern (ispg::Error
-  /// otherwise); `row` may be owned by another rank. Purely local: no communication.
+  /// otherwise; the entries before the bad one are summed); `row` may be owned by another
+  /// rank. Purely local: no communication.
   void add(GlobalId row, const GlobalId* cols, const double* vals, int n);
+  /// Fast path for assembly loops over particles. `local_ids[p]` is the global id of local
+  /// particle p (owned particles first, then ghosts, as in ParticleSet). Call after
+  /// end_pattern(); stays valid until the next begin_pattern(). Every id must be owned by
+  /// this rank or appear in its pattern (as a row or a column).
+  void set_local_ids(const std::vector<GlobalId>& local_ids);
+  /// As add(), with the row and the columns given as local particle indices (see
+  /// set_local_ids): no global-id hash lookups (bench_solver_iterations prints both refill
+  /// times).
+  void add_local(LocalIndex row, const LocalIndex* cols, const double* vals, int n);
+
   /// Sends the contributions to rows owned elsewhere to their owners and completes the
   /// matrix (collective). The matrix can then be applied and solved with.
   void end_fill();

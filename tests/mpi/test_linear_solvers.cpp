@@ -20,6 +20,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "framework/core/error.hpp"
@@ -294,6 +295,81 @@ TEST(DistributedMatrix, EdgeAssemblyWithNonlocalRowsReproducesTheStencil) {
   const std::vector<double> expected =
       g.owned_values([&](long long node) { return edge_operator_row(g, node, variable_conductivity, u); });
   EXPECT_LE(global_norm(difference(Au, expected)), 1e-12 * global_norm(expected));
+}
+
+/// Owned nodes (in owned_rows order) then their off-rank neighbours: a ParticleSet-like
+/// local numbering for the add_local fast path.
+std::vector<long long> owned_then_ghost_nodes(const Grid& g) {
+  std::vector<long long> nodes = g.owned_nodes;
+  std::vector<long long> ghosts;
+  for (long long node : g.owned_nodes)
+    for (int d = 0; d < 6; ++d) {
+      const long long other = g.neighbour(node, d);
+      if (other >= 0 && g.owner(other) != g.rank) ghosts.push_back(other);
+    }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  nodes.insert(nodes.end(), ghosts.begin(), ghosts.end());
+  return nodes;
+}
+
+TEST(DistributedMatrix, LocalIndexAssemblyMatchesGlobalIdAssembly) {
+  const Grid g(12);
+  const std::vector<long long> nodes = owned_then_ghost_nodes(g);
+  std::vector<GlobalId> local_ids;
+  std::unordered_map<long long, int> local_of;
+  for (long long node : nodes) {
+    local_of[node] = static_cast<int>(local_ids.size());
+    local_ids.push_back(g.id(node));
+  }
+  DistributedMatrix by_id(MPI_COMM_WORLD, g.owned_ids), by_local(MPI_COMM_WORLD, g.owned_ids);
+  declare_edge_pattern(g, by_id);
+  declare_edge_pattern(g, by_local);
+  assemble_edges(g, by_id, variable_conductivity);
+
+  // The same edge sums through add_local; rows of ghost nodes are shared rows.
+  by_local.set_local_ids(local_ids);
+  const double s = 1.0 / (g.h * g.h);
+  for (long long node : g.owned_nodes) {
+    const int self = local_of.at(node);
+    for (int d = 0; d < 6; ++d) {
+      double x, y, z;
+      g.link_midpoint(node, d, x, y, z);
+      const double w = s * variable_conductivity(x, y, z);
+      const long long other = g.neighbour(node, d);
+      if (other < 0) {
+        by_local.add_local(self, &self, &w, 1);
+      } else if (d % 2 == 1) {
+        const int cols[2] = {self, local_of.at(other)};
+        const double row_self[2] = {w, -w}, row_other[2] = {-w, w};
+        by_local.add_local(cols[0], cols, row_self, 2);
+        by_local.add_local(cols[1], cols, row_other, 2);
+      }
+    }
+  }
+  by_local.end_fill();
+  const std::vector<double> u = g.owned_values([&](long long node) { return exact_solution(g, node); });
+  const std::vector<double> a = by_id.apply(u), b = by_local.apply(u);
+  EXPECT_LE(global_norm(difference(a, b)), 1e-14 * global_norm(a));
+
+  // An entry outside the pattern is named by its global ids.
+  by_local.zero();
+  const long long node = g.owned_nodes.front();
+  const long long far = g.neighbour(g.neighbour(node, 1) >= 0 ? g.neighbour(node, 1) : g.neighbour(node, 0),
+                                    g.neighbour(node, 1) >= 0 ? 1 : 0);
+  ASSERT_EQ(g.owner(far), g.rank);  // same z-plane, same slab
+  const int row = local_of.at(node), far_local = local_of.at(far);
+  const double one = 1.0;
+  try {
+    by_local.add_local(row, &far_local, &one, 1);
+    ADD_FAILURE() << "adding outside the pattern must throw";
+  } catch (const ispg::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(g.id(far))), std::string::npos) << e.what();
+  }
+  // A local particle whose id is neither owned nor in the pattern is rejected up front.
+  std::vector<GlobalId> with_stranger = local_ids;
+  with_stranger.push_back(1);  // ids are 3 m + 5: 1 is no particle
+  EXPECT_THROW(by_local.set_local_ids(with_stranger), ispg::Error);
 }
 
 TEST(DistributedMatrix, RejectsEntriesOutsideThePattern) {
