@@ -78,7 +78,9 @@ void Discretization::rebuild(ParticleSet& ps) {
     ps.permute_owned(cell_sort_order(ps, search_->search_support().radius.maxCoeff()));
   }
   ++rebuilds_;
-  *halo_ = Halo::build(ps, search_->search_support().radius.maxCoeff(), *periodic_, comm_);
+  // The ghosts must cover the searched support in every direction: for a box support
+  // that is its corner distance (reach), not its largest half-width.
+  *halo_ = Halo::build(ps, search_->search_support().reach(), *periodic_, comm_);
   compute_node_support(ps);
   search_->build(ps);
   ++pattern_version_;

@@ -215,6 +215,8 @@ class Validator {
           const double x = e.isType<double>() ? Teuchos::getValue<double>(e) : Teuchos::getValue<int>(e);
           values.assign(std::max(1, s.array_size), x);
         } else return wrong_type(path, s, e);
+        // [x] or x where a fixed-size array is declared means "x on every axis".
+        if (s.array_size > 1 && values.size() == 1) values.assign(s.array_size, values[0]);
         if (s.array_size > 0 && static_cast<int>(values.size()) != s.array_size)
           problem("'" + path + "' must have " + std::to_string(s.array_size) + " entries, got " +
                   std::to_string(values.size()));

@@ -159,6 +159,7 @@ TEST(CaseValidation, MissingReferencedFileIsReported) {
 TEST(CaseValidation, OverridesAreTypedByTheDeclaration) {
   EXPECT_EQ(problems_of("case:\n  name: x\n", {"time.end_time=0.25", "time.max_steps=3",
                                                 "discretization.dilation=[1.6,1.6,1.7]"}), "");
+  EXPECT_EQ(problems_of("", {"discretization.dilation=1.6"}), "");  // one value for every axis
   const auto msg = problems_of("", {"time.end_time=soon"});
   EXPECT_TRUE(contains(msg, "'soon' is not a real number")) << msg;
   const auto msg2 = problems_of("", {"time.end_tim=1"});
