@@ -25,12 +25,13 @@ std::string num(double x) {
   return buf;
 }
 
-std::string poisson_case(int n, const std::string& solution, double jitter, double tolerance) {
+std::string poisson_case(int n, const std::string& solution, double jitter, double tolerance,
+                         const std::string& kernel = "cubic_sphere") {
   const double h = 1.0 / n;
   return "case: {name: poisson_test}\n"
          "scene:\n  blocks:\n    cube:\n      shape: box\n      min: [0, 0, 0]\n      max: [1, 1, 1]\n"
          "      spacing: " + num(h) + "\n      jitter: " + num(jitter) + "\n"
-         "discretization: {kernel: cubic_sphere, dilation: 2.2}\n"
+         "discretization: {kernel: " + kernel + ", dilation: 2.2}\n"
          "modules:\n  poisson: {solution: " + solution + ", wavenumber: 1.5, basis: quadratic}\n"
          "solvers:\n  poisson: {solver: gmres, preconditioner: ifpack2_ilut, tolerance: " +
          num(tolerance) + "}\n"
@@ -101,8 +102,14 @@ TEST(ParticlePoisson, SineSolutionConvergesFasterThanFirstOrder) {
   EXPECT_LT(fine.max, 2e-2);
 }
 
-TEST(ParticlePoisson, TwoRanksAgreeWithOneRankToTheSolverTolerance) {
-  const std::string yaml = poisson_case(12, "sine", 0.15, 1e-13);
+class ParticlePoissonKernels : public ::testing::TestWithParam<std::string> {};
+
+// The box kernel's support reaches furthest along the diagonals, which is where a halo
+// that is too thin would first lose neighbours.
+INSTANTIATE_TEST_SUITE_P(Kernels, ParticlePoissonKernels, ::testing::Values("cubic_sphere", "cubic_box"));
+
+TEST_P(ParticlePoissonKernels, TwoRanksAgreeWithOneRankToTheSolverTolerance) {
+  const std::string yaml = poisson_case(GetParam() == "cubic_box" ? 9 : 12, "sine", 0.15, 1e-13, GetParam());
   const auto parallel = run_poisson(yaml, MPI_COMM_WORLD);
   int rank, size;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
