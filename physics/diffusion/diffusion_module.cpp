@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "framework/core/error.hpp"
+#include "framework/discretization/collocation_rows.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/linalg/linear_solver.hpp"
 #include "framework/params/declare.hpp"
@@ -63,38 +64,20 @@ void DiffusionModule::run(Stage, Simulation& sim) {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
-  const auto& gid = ps.global_id();
   const double dt = sim.dt();
   const ShapeFunctionTable& table = disc.shape_functions(ps, basis_, 2);
   auto& T = ps.scalar(temperature_);
   disc.update_ghosts(ps, {temperature_.index});
 
-  std::vector<GlobalId> cols;
-  std::vector<double> vals;
   const bool new_pattern = !matrix_ || pattern_version_ != disc.pattern_version();
   if (new_pattern) {
-    matrix_ = std::make_unique<DistributedMatrix>(sim.comm().raw(), std::vector<GlobalId>(gid.begin(), gid.begin() + n));
-    matrix_->begin_pattern();
-    for (int p = 0; p < n; ++p) {
-      cols.clear();
-      for (int k = table.begin(p); k < table.end(p); ++k) cols.push_back(gid[table.nodes[k]]);
-      matrix_->add_pattern(gid[p], cols.data(), static_cast<int>(cols.size()));
-    }
-    matrix_->end_pattern();
+    matrix_ = std::make_unique<DistributedMatrix>(make_collocation_matrix(sim.comm().raw(), ps, table));
     pattern_version_ = disc.pattern_version();
   }
   if (new_pattern || dt != matrix_dt_) {
-    matrix_->zero();
-    for (int p = 0; p < n; ++p) {
-      cols.clear();
-      vals.clear();
-      for (int k = table.begin(p); k < table.end(p); ++k) {
-        cols.push_back(gid[table.nodes[k]]);
-        vals.push_back(table.value[k] - dt * diffusivity_ * table.hessian[k].trace());
-      }
-      matrix_->add(gid[p], cols.data(), vals.data(), static_cast<int>(cols.size()));
-    }
-    matrix_->end_fill();
+    fill_collocation_matrix(*matrix_, ps, table, [&](int, int k) {
+      return table.value[k] - dt * diffusivity_ * table.hessian[k].trace();
+    });
     matrix_dt_ = dt;
   }
   std::vector<double> b(n), x(T.begin(), T.begin() + n);

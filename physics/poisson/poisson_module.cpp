@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "framework/discretization/collocation_rows.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/linalg/linear_solver.hpp"
@@ -46,7 +47,6 @@ void PoissonModule::solve(Simulation& sim) {
   const auto& comm = sim.comm();
   const int n = ps.num_owned();
   const auto& x = ps.position();
-  const auto& gid = ps.global_id();
 
   // The cloud's bounding box and spacing decide the boundary particles.
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
@@ -68,33 +68,18 @@ void PoissonModule::solve(Simulation& sim) {
   };
 
   const ShapeFunctionTable& table = sim.discretization().shape_functions(ps, basis_, 2);
-  std::vector<GlobalId> owned(gid.begin(), gid.begin() + n);
-  DistributedMatrix A(comm.raw(), owned);
-  std::vector<GlobalId> cols;
-  std::vector<double> vals;
-  A.begin_pattern();
-  for (int p = 0; p < n; ++p) {
-    cols.clear();
-    for (int k = table.begin(p); k < table.end(p); ++k) cols.push_back(gid[table.nodes[k]]);
-    A.add_pattern(gid[p], cols.data(), static_cast<int>(cols.size()));
-  }
-  A.end_pattern();
-  A.zero();
+  std::vector<char> dirichlet(n);
   std::vector<double> b(n), u(n, 0.0);
   long long boundary = 0;
   for (int p = 0; p < n; ++p) {
-    cols.clear();
-    vals.clear();
-    const bool dirichlet = on_boundary(x[p]);
-    boundary += dirichlet;
-    for (int k = table.begin(p); k < table.end(p); ++k) {
-      cols.push_back(gid[table.nodes[k]]);
-      vals.push_back(dirichlet ? table.value[k] : table.hessian[k].trace());
-    }
-    A.add(gid[p], cols.data(), vals.data(), static_cast<int>(cols.size()));
-    b[p] = dirichlet ? exact.value(x[p]) : exact.laplacian(x[p]);
+    dirichlet[p] = on_boundary(x[p]);
+    boundary += dirichlet[p];
+    b[p] = dirichlet[p] ? exact.value(x[p]) : exact.laplacian(x[p]);
   }
-  A.end_fill();
+  DistributedMatrix A = make_collocation_matrix(comm.raw(), ps, table);
+  fill_collocation_matrix(A, ps, table, [&](int p, int k) {
+    return dirichlet[p] ? table.value[k] : table.hessian[k].trace();
+  });
   boundary_count_ = comm.sum(boundary);
 
   Teuchos::ParameterList defaults;
