@@ -1,0 +1,63 @@
+#pragma once
+// All walls of a case with their properties, and the queries that involve several walls:
+// the nearest wall of a point, and pushing a point back to a minimum distance from every
+// wall (used so that no particle ever crosses a wall).
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "geometry/walls/wall.hpp"
+#include "geometry/walls/wall_properties.hpp"
+
+namespace ispg {
+
+struct NearestWall {
+  /// Index of the wall in the set; WallSet::npos when the set is empty.
+  std::size_t index;
+  /// Its signed distance (+infinity when the set is empty).
+  double signed_distance;
+};
+
+class WallSet {
+ public:
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+  /// Adds a wall. Throws ispg::InputError if properties.name differs from wall->name(),
+  /// if the name is already taken, or if the properties are invalid.
+  void add(std::unique_ptr<const Wall> wall, WallProperties properties);
+
+  std::size_t size() const { return walls_.size(); }
+  bool empty() const { return walls_.empty(); }
+  const Wall& wall(std::size_t i) const { return *walls_[i]; }
+  const WallProperties& properties(std::size_t i) const { return properties_[i]; }
+  /// Index of the wall with this name, or npos.
+  std::size_t find(const std::string& name) const;
+
+  /// The wall with the smallest signed distance to x. For a point in the fluid that is the
+  /// nearest wall; a wall the point is behind (negative distance) wins over walls it is
+  /// merely near, since that is the one to act on. Ties go to the wall added first.
+  NearestWall nearest(const Vec3& x) const;
+
+  /// Returns x moved so that it is on the fluid side of every wall at a distance of at
+  /// least min_distance (>= 0). A point that already satisfies this for every wall is
+  /// returned unchanged. Otherwise the walls are visited in turn, and a point closer than
+  /// min_distance to a wall (or behind it) is moved to closest + min_distance * n_w, i.e.
+  /// back to min_distance along that wall's normal; passes repeat until a pass moves
+  /// nothing, because fixing one wall can spoil another near edges and corners (box
+  /// corners need up to three passes, walls meeting at acute angles a few more).
+  /// Throws ispg::Error naming the point and the walls if max_passes() passes do not
+  /// settle it, which happens when the free space is narrower than 2 * min_distance, or
+  /// when a point deep inside an obstacle that rests on another wall is pushed back and
+  /// forth between the two.
+  Vec3 project_out(const Vec3& x, double min_distance) const;
+
+  int max_passes() const { return max_passes_; }
+  void set_max_passes(int passes);
+
+ private:
+  std::vector<std::unique_ptr<const Wall>> walls_;
+  std::vector<WallProperties> properties_;
+  int max_passes_ = 64;
+};
+
+}  // namespace ispg
