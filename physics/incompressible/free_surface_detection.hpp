@@ -1,0 +1,81 @@
+#pragma once
+// Free-surface particle detection for the pressure Poisson equation: the particles that
+// get the Dirichlet rows phi = p_fs of Eq. (25) (boundary condition Eq. 10, paper
+// Sections 2.2 and 3.4), together with an outward unit normal estimate.
+//
+// Criterion (two passes, in the spirit of Marrone et al. 2010, "Fast free-surface
+// detection and level-set function definition in SPH solvers", J. Comput. Phys. 229;
+// the idea is credited, the code is our own):
+//
+//  1. Candidate: the normalised weighted centre-of-mass offset of the neighbourhood
+//       c_I = sum_J (x_J - x_I) w_IJ / (h_I sum_J w_IJ)
+//     is large when one side of the support is empty. An interior particle of a uniform
+//     cloud has c_I ~ 0 (by symmetry on a lattice); a particle on a flat surface has
+//     c_I ~ 0.5 with the defaults. Particles with |c_I| > offset_threshold are candidates.
+//     Their outward normal estimate points away from the plain (unweighted) centroid,
+//     n_I = -sum_J (x_J - x_I) / |sum_J (x_J - x_I)|, which follows a staircase surface
+//     less than the weighted one (measured figures in the .cpp).
+//     w_IJ is the Wendland C2 weight (1-q)^4 (1+4q), q = |x_J - x_I| / (support_factor h_I).
+//
+//  2. Empty cone: a candidate is on the free surface only if no neighbour J within the
+//     support lies inside the cone of half-angle cone_half_angle around n_I with apex x_I,
+//     i.e. no J with (x_J - x_I) . n_I > |x_J - x_I| cos(cone_half_angle). This removes the
+//     false positives of pass 1: particles one layer below the surface, in concave corners
+//     or in jittered regions have an offset but still have fluid "above" them.
+//
+// A particle with fewer than min_neighbours other particles inside its support (a
+// splashed droplet, a lone particle) is always on the free surface; its normal is the
+// pass-1 estimate when that is defined, else zero.
+//
+// Known limit: a sheet one or two particles thick is symmetric about its mid-plane, so
+// its offset can vanish and pass 1 misses it (a second-moment / renormalisation-matrix
+// eigenvalue test would catch it). Walls are not treated: the caller excludes particles
+// next to walls (ParticleFlag::kWallContact) as the Neumann rows of Eq. (26) need.
+#include <cstdint>
+#include <vector>
+
+#include "framework/core/types.hpp"
+#include "framework/neighbours/neighbour_list.hpp"
+
+namespace ispg {
+
+class ParticleSet;
+
+struct FreeSurfaceParameters {
+  /// Support radius of the test, in units of the particle's own spacing h_I; neighbours
+  /// farther than support_factor * h_I are ignored (the list may be longer, e.g. a skin).
+  double support_factor = 2.1;
+  /// Pass 1: candidates have |c_I| above this (c_I in units of h_I), in (0, 1).
+  double offset_threshold = 0.1;
+  /// Pass 2: half-angle of the empty cone around the outward normal, in (0, 90) degrees.
+  double cone_half_angle_degrees = 45.0;
+  /// A particle with fewer other particles than this inside its support is on the
+  /// surface whatever its offset (>= 0; 0 disables the rule).
+  int min_neighbours = 4;
+};
+
+struct FreeSurfaceResult {
+  std::vector<char> on_surface;  ///< per owned particle: 1 on the free surface, else 0
+  std::vector<Vec3> normal;      ///< per owned particle: outward unit normal on the surface, else zero
+  /// Per owned particle: |c_I| of pass 1 (diagnostic, also for interior particles).
+  std::vector<double> offset;
+  int num_surface = 0;
+};
+
+/// Detects the free-surface particles among the owned particles [0, neighbours.num_points()).
+/// `positions` and `spacing` cover all local particles (owned first, then ghosts) and
+/// `neighbours` is the list of the owned particles over them (the point itself may be
+/// listed; it is skipped). Throws ispg::Error on mismatched sizes, a neighbour index out of
+/// range, a non-positive or non-finite spacing, or parameters outside their ranges.
+FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const std::vector<double>& spacing,
+                                      const NeighbourList& neighbours, const FreeSurfaceParameters& params = {});
+
+/// The same on a ParticleSet's position and spacing fields; `neighbours` lists its owned particles.
+FreeSurfaceResult detect_free_surface(const ParticleSet& particles, const NeighbourList& neighbours,
+                                      const FreeSurfaceParameters& params = {});
+
+/// Sets ParticleFlag::kFreeSurface on the owned particles flagged in `result` and clears it
+/// on the others; other bits are left alone. flags.size() must be >= result.on_surface.size().
+void mark_free_surface(const FreeSurfaceResult& result, std::vector<std::int64_t>& flags);
+
+}  // namespace ispg
