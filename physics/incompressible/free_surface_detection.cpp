@@ -2,6 +2,7 @@
 // along the outward normal (see the header for the criterion and its credit).
 #include "physics/incompressible/free_surface_detection.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -25,6 +26,9 @@ void check_parameters(const FreeSurfaceParameters& p) {
   if (!(p.cone_half_angle_degrees > 0.0 && p.cone_half_angle_degrees < 90.0))
     fail("cone_half_angle_degrees = " + std::to_string(p.cone_half_angle_degrees) +
          " must lie in (0, 90) (default 45)");
+  if (!(p.sheet_eigenvalue_ratio >= 0.0 && p.sheet_eigenvalue_ratio < 1.0))
+    fail("sheet_eigenvalue_ratio = " + std::to_string(p.sheet_eigenvalue_ratio) +
+         " must lie in [0, 1) (default 0.05; 0 disables the thin-sheet test)");
   if (p.min_neighbours < 0)
     fail("min_neighbours = " + std::to_string(p.min_neighbours) + " must be >= 0");
 }
@@ -63,6 +67,21 @@ double wendland_c2(double q) {
   return t2 * t2 * (1.0 + 4.0 * q);
 }
 
+/// Pass 2 of the header: true when no neighbour J of particle i within `radius` lies in
+/// the cone (x_J - x_I) . axis > |x_J - x_I| cos(theta) around the unit `axis`.
+bool cone_is_empty(const std::vector<Vec3>& positions, const NeighbourList& neighbours, int i, double radius,
+                   const Vec3& axis, double cos_cone) {
+  for (int k = neighbours.begin(i); k < neighbours.end(i); ++k) {
+    const LocalIndex j = neighbours.neighbours[k];
+    if (j == i) continue;
+    const Vec3 r = positions[j] - positions[i];
+    const double d = r.norm();
+    if (d >= radius || d == 0.0) continue;
+    if (r.dot(axis) > d * cos_cone) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const std::vector<double>& spacing,
@@ -96,6 +115,7 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
     // (max 39) to 4-6.5 degrees (max 20).
     Vec3 sum_rw = Vec3::Zero();
     Vec3 sum_r = Vec3::Zero();
+    Mat3 sum_rrw = Mat3::Zero();
     double sum_w = 1.0;
     int others = 0;
     for (int k = neighbours.begin(i); k < neighbours.end(i); ++k) {
@@ -107,6 +127,7 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
       const double w = wendland_c2(q);
       sum_rw += w * r;
       sum_r += r;
+      sum_rrw += w * r * r.transpose();
       sum_w += w;
       ++others;
     }
@@ -123,21 +144,37 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
       result.normal[i] = n;
       continue;
     }
-    if (c_norm <= params.offset_threshold) continue;
-
-    // Pass 2: the cone of half-angle theta around n must hold no neighbour of the support.
-    bool cone_empty = true;
-    for (int k = neighbours.begin(i); k < neighbours.end(i) && cone_empty; ++k) {
-      const LocalIndex j = neighbours.neighbours[k];
-      if (j == i) continue;
-      const Vec3 r = positions[j] - xi;
-      const double d = r.norm();
-      if (d >= radius || d == 0.0) continue;
-      if (r.dot(n) > d * cos_cone) cone_empty = false;
+    if (c_norm > params.offset_threshold) {
+      if (cone_is_empty(positions, neighbours, i, radius, n, cos_cone)) {
+        result.on_surface[i] = 1;
+        result.normal[i] = n;
+      }
+      continue;
     }
-    if (cone_empty) {
-      result.on_surface[i] = 1;
-      result.normal[i] = n;
+
+    // Pass 1b: a sheet or filament one particle thick is symmetric, so c_I ~ 0, but its
+    // weighted second moment is (nearly) singular across it. Its thin direction is the
+    // candidate normal, and an empty cone on either side makes it a surface particle.
+    // The eigen-solve is skipped when a bound already excludes a thin direction: with
+    // t = trace, lambda_1 lambda_2 <= (t/2)^2 gives lambda_min >= 4 det / t^2, and
+    // lambda_max <= t, so 4 det >= ratio t^3 implies lambda_min >= ratio lambda_max. This
+    // prunes every interior particle (an isotropic moment has det = t^3 / 27).
+    const double trace = sum_rrw.trace();
+    const bool may_be_thin = 4.0 * sum_rrw.determinant() < params.sheet_eigenvalue_ratio * trace * trace * trace;
+    if (params.sheet_eigenvalue_ratio > 0.0 && may_be_thin) {
+      const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sum_rrw);
+      const Vec3 lambda = eigen.eigenvalues();  // ascending
+      if (lambda[2] > 0.0 && lambda[0] < params.sheet_eigenvalue_ratio * lambda[2]) {
+        Vec3 axis = eigen.eigenvectors().col(0).normalized();
+        if (axis.dot(n) < 0.0) axis = -axis;  // the outward side when the offset has one
+        for (const Vec3& side : {axis, Vec3(-axis)}) {
+          if (cone_is_empty(positions, neighbours, i, radius, side, cos_cone)) {
+            result.on_surface[i] = 1;
+            result.normal[i] = side;
+            break;
+          }
+        }
+      }
     }
   }
   for (const char s : result.on_surface) result.num_surface += s;

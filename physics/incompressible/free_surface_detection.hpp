@@ -3,9 +3,9 @@
 // get the Dirichlet rows phi = p_fs of Eq. (25) (boundary condition Eq. 10, paper
 // Sections 2.2 and 3.4), together with an outward unit normal estimate.
 //
-// Criterion (two passes, in the spirit of Marrone et al. 2010, "Fast free-surface
-// detection and level-set function definition in SPH solvers", J. Comput. Phys. 229;
-// the idea is credited, the code is our own):
+// Criterion (candidates, then an empty-cone check), in the spirit of Marrone et al.
+// (2010), "Fast free-surface detection and level-set function definition in SPH
+// solvers", J. Comput. Phys. 229; the idea is credited, the code is our own:
 //
 //  1. Candidate: the normalised weighted centre-of-mass offset of the neighbourhood
 //       c_I = sum_J (x_J - x_I) w_IJ / (h_I sum_J w_IJ)
@@ -23,14 +23,25 @@
 //     false positives of pass 1: particles one layer below the surface, in concave corners
 //     or in jittered regions have an offset but still have fluid "above" them.
 //
+//  3. Thin sheets and filaments (pass 1b in the code): a sheet one particle thick is
+//     symmetric about its mid-plane, so c_I vanishes although both sides are free. Then the weighted second
+//     moment M_I = sum_J w_IJ (x_J - x_I)(x_J - x_I)^T is nearly singular across the
+//     sheet: when lambda_min(M_I) < sheet_eigenvalue_ratio * lambda_max(M_I), the
+//     eigenvector of lambda_min is the candidate normal, and the particle is on the
+//     surface if the cone of pass 2 is empty on either side of it (the sign of the
+//     normal of a symmetric sheet is arbitrary). Marrone et al. use the eigenvalues of
+//     the renormalisation matrix the same way; this is a cheaper, local stand-in.
+//
 // A particle with fewer than min_neighbours other particles inside its support (a
 // splashed droplet, a lone particle) is always on the free surface; its normal is the
 // pass-1 estimate when that is defined, else zero.
 //
-// Known limit: a sheet one or two particles thick is symmetric about its mid-plane, so
-// its offset can vanish and pass 1 misses it (a second-moment / renormalisation-matrix
-// eigenvalue test would catch it). Walls are not treated: the caller excludes particles
-// next to walls (ParticleFlag::kWallContact) as the Neumann rows of Eq. (26) need.
+// Walls are not treated: the caller excludes particles next to walls
+// (ParticleFlag::kWallContact), which get the Neumann rows of Eq. (26).
+//
+// Parallel use: every input is local (owned + ghost positions), so the result on an owned
+// particle is the same at any rank count provided the ghosts cover the support
+// (halo cutoff >= support_factor * spacing).
 #include <cstdint>
 #include <vector>
 
@@ -49,6 +60,9 @@ struct FreeSurfaceParameters {
   double offset_threshold = 0.1;
   /// Pass 2: half-angle of the empty cone around the outward normal, in (0, 90) degrees.
   double cone_half_angle_degrees = 45.0;
+  /// Pass 1b: a particle whose weighted second moment has lambda_min < this * lambda_max
+  /// is a thin-sheet candidate, in [0, 1); 0 disables the test.
+  double sheet_eigenvalue_ratio = 0.05;
   /// A particle with fewer other particles than this inside its support is on the
   /// surface whatever its offset (>= 0; 0 disables the rule).
   int min_neighbours = 4;

@@ -190,8 +190,8 @@ TEST(FreeSurfaceDetection, JitteredCubeFlagsTheOuterLayerAndNothingDeep) {
             second_layer_flagged += r.on_surface[p];
           }
         }
-    report("jittered cube 10^3 (0.1 h), seed " + std::to_string(seed) + ", second-layer particles within 1.5 h flagged " +
-               std::to_string(second_layer_flagged),
+    report("jittered cube 10^3 (0.1 h), seed " + std::to_string(seed) +
+               ", second-layer particles within 1.5 h flagged " + std::to_string(second_layer_flagged),
            c);
     EXPECT_EQ(c.false_negative, 0);
     EXPECT_EQ(c.false_positive, 0);
@@ -258,6 +258,16 @@ TEST(FreeSurfaceDetection, LatticeSphereFlagsTheShellWithRadialNormals) {
   check_ball(8.0, Vec3(0.25, 0.1, 0.4));
 }
 
+// Adds the periodic images shifted by (a lx, b ly, 0), a, b in {-1, 0, 1}, not both 0,
+// of the first num_owned points as ghosts after them (lx or ly = 0: not periodic there).
+void add_periodic_images(std::vector<Vec3>& x, int num_owned, double lx, double ly) {
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b) {
+      if ((a == 0 && b == 0) || (lx == 0.0 && a != 0) || (ly == 0.0 && b != 0)) continue;
+      for (int p = 0; p < num_owned; ++p) x.push_back(x[p] + Vec3(a * lx, b * ly, 0.0));
+    }
+}
+
 TEST(FreeSurfaceDetection, PeriodicSlabFlagsTopAndBottomLayersOnly) {
   // 12 x 12 x 3 cell-centred particles, periodic in x and y: the eight periodic images
   // of the slab are ghosts, so no particle sees a side boundary.
@@ -272,11 +282,7 @@ TEST(FreeSurfaceDetection, PeriodicSlabFlagsTopAndBottomLayersOnly) {
         layer.push_back(k);
       }
   const int num_owned = static_cast<int>(x.size());
-  for (int a = -1; a <= 1; ++a)
-    for (int b = -1; b <= 1; ++b) {
-      if (a == 0 && b == 0) continue;
-      for (int p = 0; p < num_owned; ++p) x.push_back(x[p] + Vec3(a * lx, b * ly, 0.0));
-    }
+  add_periodic_images(x, num_owned, lx, ly);
   const FreeSurfaceResult r = detect(x, num_owned);
   ASSERT_EQ(static_cast<int>(r.on_surface.size()), num_owned);
   Counts c;
@@ -300,6 +306,37 @@ TEST(FreeSurfaceDetection, PeriodicSlabFlagsTopAndBottomLayersOnly) {
   EXPECT_EQ(c.false_negative, 0);
   EXPECT_EQ(c.false_positive, 0);
   EXPECT_EQ(r.num_surface, 2 * nx * ny);
+}
+
+TEST(FreeSurfaceDetection, SingleLayerSheetAndFilamentAreSurface) {
+  // One particle thick, periodic: every particle has both sides free, but by symmetry its
+  // centre-of-mass offset is zero; the thin-direction test (pass 1b) must flag it.
+  const int n = 12;
+  std::vector<Vec3> sheet, filament;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) sheet.emplace_back((i + 0.5) * kH, (j + 0.5) * kH, 0.0);
+  for (int i = 0; i < n; ++i) filament.emplace_back((i + 0.5) * kH, 0.0, 0.0);
+  add_periodic_images(sheet, n * n, n * kH, n * kH);
+  add_periodic_images(filament, n, n * kH, 0.0);
+
+  const FreeSurfaceResult rs = detect(sheet, n * n);
+  EXPECT_EQ(rs.num_surface, n * n);
+  for (int p = 0; p < n * n; ++p)
+    EXPECT_GT(std::abs(rs.normal[p].z()), 1.0 - 1e-9) << "sheet particle " << p;
+  const FreeSurfaceResult rf = detect(filament, n);
+  EXPECT_EQ(rf.num_surface, n);
+  for (int p = 0; p < n; ++p) {
+    EXPECT_NEAR(rf.normal[p].norm(), 1.0, 1e-12) << "filament particle " << p;
+    EXPECT_LT(std::abs(rf.normal[p].x()), 1e-9) << "filament particle " << p;
+  }
+
+  // Without pass 1b nothing is flagged: the offset of a symmetric sheet vanishes.
+  FreeSurfaceParameters offset_only;
+  offset_only.sheet_eigenvalue_ratio = 0.0;
+  EXPECT_EQ(detect(sheet, n * n, offset_only).num_surface, 0);
+  EXPECT_EQ(detect(filament, n, offset_only).num_surface, 0);
+  std::cout << "[ counts   ] periodic single-layer sheet 12 x 12: flagged " << rs.num_surface << " of " << n * n
+            << "; periodic filament of 12: flagged " << rf.num_surface << " of " << n << "\n";
 }
 
 TEST(FreeSurfaceDetection, SparseNeighbourhoodIsSurfaceAndFlagsAreSetOnTheParticleSet) {
@@ -344,6 +381,12 @@ TEST(FreeSurfaceDetection, RejectsInconsistentInput) {
   EXPECT_THROW(detect_free_surface(x, spacing, list, params), Error);
   params = FreeSurfaceParameters{};
   params.offset_threshold = 0.0;
+  EXPECT_THROW(detect_free_surface(x, spacing, list, params), Error);
+  params = FreeSurfaceParameters{};
+  params.sheet_eigenvalue_ratio = 1.0;
+  EXPECT_THROW(detect_free_surface(x, spacing, list, params), Error);
+  params = FreeSurfaceParameters{};
+  params.support_factor = -2.0;
   EXPECT_THROW(detect_free_surface(x, spacing, list, params), Error);
   EXPECT_NO_THROW(detect_free_surface(x, spacing, list));
 }
