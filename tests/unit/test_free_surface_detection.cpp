@@ -59,12 +59,13 @@ FreeSurfaceResult detect(const std::vector<Vec3>& all, int num_owned, const Free
 // that was not flagged, a false positive a forbidden particle that was flagged.
 struct Counts {
   int required = 0, forbidden = 0, false_negative = 0, false_positive = 0, flagged = 0;
+  int forbidden_candidates = 0;  ///< forbidden particles that passed the offset test (pass 1)
 };
 
 void report(const std::string& config, const Counts& c) {
   std::cout << "[ counts   ] " << config << ": flagged " << c.flagged << ", required " << c.required
             << " (false negatives " << c.false_negative << "), forbidden " << c.forbidden << " (false positives "
-            << c.false_positive << ")\n";
+            << c.false_positive << ", " << c.forbidden_candidates << " of them pass-1 candidates)\n";
 }
 
 // Distance from p to the boundary of the box [0, L]^3 (p inside).
@@ -155,12 +156,14 @@ TEST(FreeSurfaceDetection, CubeFaceNormalsPointAlongTheFaceNormal) {
   EXPECT_EQ(symmetric_faces, 6 * (n - 4) * (n - 4));
 }
 
-TEST(FreeSurfaceDetection, JitteredCubeFlagsTheOuterLayerAndNothingDeep) {
+// Returns the number of forbidden particles that were pass-1 candidates.
+int check_jittered_cube(const FreeSurfaceParameters& params, const std::string& label) {
   const int n = 10;
   const double side = n * kH;
+  int candidates = 0;
   for (const unsigned seed : {1u, 2u, 3u}) {
     const std::vector<Vec3> x = cube_lattice(n, 0.1, seed);
-    const FreeSurfaceResult r = detect(x, static_cast<int>(x.size()));
+    const FreeSurfaceResult r = detect(x, static_cast<int>(x.size()), params);
     Counts c;
     int second_layer_flagged = 0;
     int p = 0;
@@ -181,6 +184,7 @@ TEST(FreeSurfaceDetection, JitteredCubeFlagsTheOuterLayerAndNothingDeep) {
             }
           } else if (depth_in_cube(x[p], side) > 1.5 * kH) {
             ++c.forbidden;
+            c.forbidden_candidates += r.offset[p] > params.offset_threshold;
             if (r.on_surface[p]) {
               ++c.false_positive;
               ADD_FAILURE() << "seed " << seed << ": particle (" << i << "," << j << "," << k << ") at depth "
@@ -190,13 +194,17 @@ TEST(FreeSurfaceDetection, JitteredCubeFlagsTheOuterLayerAndNothingDeep) {
             second_layer_flagged += r.on_surface[p];
           }
         }
-    report("jittered cube 10^3 (0.1 h), seed " + std::to_string(seed) +
+    report(label + "jittered cube 10^3 (0.1 h), seed " + std::to_string(seed) +
                ", second-layer particles within 1.5 h flagged " + std::to_string(second_layer_flagged),
            c);
     EXPECT_EQ(c.false_negative, 0);
     EXPECT_EQ(c.false_positive, 0);
+    candidates += c.forbidden_candidates;
   }
+  return candidates;
 }
+
+TEST(FreeSurfaceDetection, JitteredCubeFlagsTheOuterLayerAndNothingDeep) { check_jittered_cube({}, ""); }
 
 // Lattice points (i, j, k) h + shift with |x| <= radius.
 std::vector<Vec3> lattice_ball(double radius, const Vec3& shift) {
@@ -211,10 +219,12 @@ std::vector<Vec3> lattice_ball(double radius, const Vec3& shift) {
   return x;
 }
 
-void check_ball(double radius_in_h, const Vec3& shift_in_h) {
+// Returns the number of forbidden particles that were pass-1 candidates.
+int check_ball(double radius_in_h, const Vec3& shift_in_h, const FreeSurfaceParameters& params = {},
+               const std::string& label = "") {
   const double radius = radius_in_h * kH;
   const std::vector<Vec3> x = lattice_ball(radius, shift_in_h * kH);
-  const FreeSurfaceResult r = detect(x, static_cast<int>(x.size()));
+  const FreeSurfaceResult r = detect(x, static_cast<int>(x.size()), params);
   Counts c;
   double sum_angle = 0.0, max_angle = 0.0;
   for (std::size_t p = 0; p < x.size(); ++p) {
@@ -228,6 +238,7 @@ void check_ball(double radius_in_h, const Vec3& shift_in_h) {
       }
     } else if (depth > 1.6 * kH) {
       ++c.forbidden;
+      c.forbidden_candidates += r.offset[p] > params.offset_threshold;
       if (r.on_surface[p]) {
         ++c.false_positive;
         ADD_FAILURE() << "particle at depth " << depth / kH << " h flagged";
@@ -241,7 +252,7 @@ void check_ball(double radius_in_h, const Vec3& shift_in_h) {
   }
   const double mean_angle = c.flagged > 0 ? sum_angle / c.flagged : 180.0;
   std::ostringstream config;
-  config << "lattice ball R = " << radius_in_h << " h, shift (" << shift_in_h.transpose() << ") h, " << x.size()
+  config << label << "lattice ball R = " << radius_in_h << " h, shift (" << shift_in_h.transpose() << ") h, " << x.size()
          << " particles, normal vs radial mean " << mean_angle << " deg, max " << max_angle << " deg";
   report(config.str(), c);
   EXPECT_GT(c.required, 0);
@@ -250,12 +261,25 @@ void check_ball(double radius_in_h, const Vec3& shift_in_h) {
   EXPECT_EQ(c.false_positive, 0);
   EXPECT_LT(max_angle, 30.0);
   EXPECT_LT(mean_angle, 10.0);
+  return c.forbidden_candidates;
 }
 
 TEST(FreeSurfaceDetection, LatticeSphereFlagsTheShellWithRadialNormals) {
   check_ball(5.0, Vec3::Zero());
   check_ball(6.3, Vec3::Constant(0.5));
   check_ball(8.0, Vec3(0.25, 0.1, 0.4));
+}
+
+TEST(FreeSurfaceDetection, EmptyConeRemovesTheCandidatesOfALowOffsetThreshold) {
+  // With a threshold 5 times lower, pass 1 lets deep particles of the jittered cube
+  // through (the jitter offsets them); the empty cone must reject every one of them.
+  FreeSurfaceParameters permissive;
+  permissive.offset_threshold = 0.02;
+  // The candidates must exist for this test to exercise the cone.
+  EXPECT_GT(check_jittered_cube(permissive, "offset threshold 0.02, "), 0);
+  // The lattice ball's deep particles stay below 0.02, but the shell between 0.6 h and
+  // 1.6 h deep, where flags are free, must keep the normals and the required flags.
+  check_ball(6.3, Vec3::Constant(0.5), permissive, "offset threshold 0.02, ");
 }
 
 // Adds the periodic images shifted by (a lx, b ly, 0), a, b in {-1, 0, 1}, not both 0,
