@@ -16,3 +16,7 @@ target_link_libraries(bench_solver_iterations PRIVATE ispg_framework ispg_warnin
 # Output layer: seconds and MB/s for particle output, NaN check, checkpoint write/read at 1e5/1e6.
 add_executable(bench_output_cost output_cost.cpp)
 target_link_libraries(bench_output_cost PRIVATE ispg_framework ispg_warnings)
+
+# Free-surface detection: microseconds per particle on a jittered 50^3 cube, vs the neighbour search.
+add_executable(bench_free_surface_detection free_surface_detection.cpp)
+target_link_libraries(bench_free_surface_detection PRIVATE ispg_physics ispg_framework ispg_warnings)
