@@ -3,7 +3,10 @@
 #include "physics/registry.hpp"
 
 #include "physics/diffusion/diffusion_module.hpp"
+#include "physics/gravity/gravity_module.hpp"
+#include "physics/incompressible/incompressible_module.hpp"
 #include "physics/poisson/poisson_module.hpp"
+#include "physics/walls/walls_module.hpp"
 
 namespace ispg {
 
@@ -13,6 +16,12 @@ const ModuleRegistry& module_registry() {
        &PoissonModule::valid_parameters, &create_module<PoissonModule>},
       {"diffusion", "Transient diffusion of a periodic temperature mode (backward Euler, MLS collocation)",
        &DiffusionModule::valid_parameters, &create_module<DiffusionModule>},
+      {"incompressible", "Incompressible viscous free-surface flow: the ISPG pressure-correction scheme (Eq. 15-31)",
+       &IncompressibleModule::valid_parameters, &create_module<IncompressibleModule>},
+      {"gravity", "Gravity as a body force (Eq. 21)", &GravityModule::valid_parameters,
+       &create_module<GravityModule>},
+      {"walls", "Rigid walls: planes and boxes with free- or no-slip conditions and contact angles",
+       &WallsModule::valid_parameters, &create_module<WallsModule>},
   };
   return modules;
 }

@@ -38,17 +38,34 @@ Discretization::Discretization(const Teuchos::ParameterList& d, const Teuchos::P
     : comm_(comm),
       kernel_(make_kernel(d.get<std::string>("kernel"))),
       dilation_(vec(d, "dilation")),
+      quadratic_dilation_(vec(d, "quadratic_dilation")),
       basis_(parse_basis(d.get<std::string>("basis"))),
       skin_(d.get<double>("neighbour_skin")),
       sort_interval_(d.get<int>("sort_interval")),
       min_rcond_(d.get<double>("min_reciprocal_condition")),
       periodic_(std::make_unique<PeriodicBox>(vec(domain, "min"), vec(domain, "max"), periodic_axes(domain))),
       partition_(std::make_unique<Partition>()),
-      halo_(std::make_unique<Halo>()) {}
+      halo_(std::make_unique<Halo>()) {
+  const bool given = quadratic_dilation_.minCoeff() > 0;
+  if (!given && quadratic_dilation_.maxCoeff() > 0)
+    throw InputError("discretization.quadratic_dilation: give all three components (> 0) or none (0)");
+  separate_quadratic_ = given && quadratic_dilation_ != dilation_;
+  if (!separate_quadratic_) quadratic_dilation_ = dilation_;
+}
 
 Discretization::~Discretization() = default;
 
 const NeighbourList& Discretization::neighbours() const { return search_->list(); }
+
+const NeighbourList& Discretization::neighbours(Basis basis) const {
+  if (basis == Basis::Linear) return filter_linear_ ? linear_neighbours_ : search_->list();
+  // Quadratic tables on the linear support (no separate dilation) use the filtered list too.
+  return filter_linear_ && !separate_quadratic_ ? linear_neighbours_ : search_->list();
+}
+
+const std::vector<Vec3>& Discretization::node_support(Basis basis) const {
+  return separate_quadratic_ && basis == Basis::Quadratic ? quadratic_support_ : node_support_;
+}
 
 void Discretization::initialise(ParticleSet& ps) {
   periodic_->wrap_owned(ps);
@@ -59,7 +76,8 @@ void Discretization::initialise(ParticleSet& ps) {
   double h = 0.0;
   for (int i = 0; i < ps.num_owned(); ++i) h = std::max(h, ps.spacing()[i]);
   h = comm_.max(h);
-  const Vec3 a = dilation_ * h;
+  Vec3 a = dilation_.cwiseMax(quadratic_dilation_).cwiseMax(Vec3::Constant(min_search_factor_)) * h;
+  filter_linear_ = separate_quadratic_ || (a.array() > (dilation_ * h).array()).any();
   const SearchSupport support = kernel_->box_support() ? SearchSupport::box(a)
                                                        : SearchSupport{SupportShape::Ellipsoid, a};
   search_ = std::make_unique<NeighbourSearch>(support, skin_);
@@ -83,6 +101,7 @@ void Discretization::rebuild(ParticleSet& ps) {
   *halo_ = Halo::build(ps, search_->search_support().reach(), *periodic_, comm_);
   compute_node_support(ps);
   search_->build(ps);
+  if (filter_linear_) filter_linear_neighbours(ps);
   ++pattern_version_;
   tables_.clear();
 }
@@ -101,6 +120,29 @@ void Discretization::update(ParticleSet& ps) {
 void Discretization::compute_node_support(const ParticleSet& ps) {
   node_support_.resize(ps.num_local());
   for (int i = 0; i < ps.num_local(); ++i) node_support_[i] = dilation_ * ps.spacing()[i];
+  quadratic_support_.resize(ps.num_local());
+  for (int i = 0; i < ps.num_local(); ++i) quadratic_support_[i] = quadratic_dilation_ * ps.spacing()[i];
+}
+
+// Keeps the candidates that can enter the linear support before the next rebuild. A
+// rebuild comes once a particle moved half the skin of the (wider) search support, so two
+// particles approach by at most skin * search radius: node J stays for point p when x_J
+// lies within J's linear support plus that margin around x_p.
+void Discretization::filter_linear_neighbours(const ParticleSet& ps) {
+  const NeighbourList& wide = search_->list();
+  const bool box = kernel_->box_support();
+  const Vec3 margin = search_->skin() * search_->support().radius;
+  linear_neighbours_.offsets.assign(1, 0);
+  linear_neighbours_.neighbours.clear();
+  for (int p = 0; p < wide.num_points(); ++p) {
+    for (int k = wide.begin(p); k < wide.end(p); ++k) {
+      const LocalIndex J = wide.neighbours[k];
+      const Vec3 q = ((ps.position()[J] - ps.position()[p]).array() / (node_support_[J] + margin).array()).matrix();
+      const bool inside = box ? q.cwiseAbs().maxCoeff() < 1.0 : q.squaredNorm() < 1.0;
+      if (inside) linear_neighbours_.neighbours.push_back(J);
+    }
+    linear_neighbours_.offsets.push_back(static_cast<int>(linear_neighbours_.neighbours.size()));
+  }
 }
 
 const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps, Basis basis, int order) {
@@ -114,7 +156,7 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
   MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_});
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
-  mls.compute(ps.position(), node_support_, points, search_->list(), table, &ids);
+  mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids);
   return table;
 }
 

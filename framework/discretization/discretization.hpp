@@ -11,6 +11,7 @@
 // recomputed lazily, for the basis and derivative order a module asks for.
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <vector>
@@ -37,6 +38,11 @@ class Discretization {
                  const Communicator& comm);
   ~Discretization();
 
+  /// Asks that the neighbour lists reach at least `factor` particle spacings (before
+  /// initialise(); modules call it from their constructors, e.g. for a free-surface test
+  /// with a radius of its own). The shape-function tables keep their own supports.
+  void require_search_radius(double factor) { min_search_factor_ = std::max(min_search_factor_, factor); }
+  double min_reciprocal_condition() const { return min_rcond_; }
   /// Distributes freshly created (or restarted) particles and builds everything. Collective.
   void initialise(ParticleSet& particles);
   /// Brings the discretization up to date after the particles moved. Collective.
@@ -47,8 +53,16 @@ class Discretization {
   const Kernel& kernel() const { return *kernel_; }
   Basis default_basis() const { return basis_; }
   const Vec3& dilation() const { return dilation_; }
-  /// Neighbours of the owned particles among all local particles (with the skin).
+  /// Neighbours of the owned particles among all local particles (with the skin), over
+  /// the largest support any basis uses.
   const NeighbourList& neighbours() const;
+  /// The candidate list the tables of `basis` are built on: when the search reaches
+  /// farther than the linear support (a separate quadratic_dilation, or a module's
+  /// require_search_radius), the linear tables use the neighbours within their own support
+  /// plus skin, so their operator graphs do not carry the wider reach.
+  const NeighbourList& neighbours(Basis basis) const;
+  /// Support radius per axis of every local particle for the tables of `basis`.
+  const std::vector<Vec3>& node_support(Basis basis) const;
   /// MLS shape functions at the owned particles, of `basis` with derivatives up to
   /// `order` (0, 1, 2); computed on first request after each update and cached.
   const ShapeFunctionTable& shape_functions(const ParticleSet& particles, Basis basis, int order);
@@ -72,6 +86,7 @@ class Discretization {
  private:
   void rebuild(ParticleSet& particles);
   void compute_node_support(const ParticleSet& particles);
+  void filter_linear_neighbours(const ParticleSet& particles);
 
   Communicator comm_;
   std::unique_ptr<Kernel> kernel_;
@@ -85,6 +100,12 @@ class Discretization {
   std::unique_ptr<Halo> halo_;
   std::unique_ptr<NeighbourSearch> search_;
   std::vector<Vec3> node_support_;
+  Vec3 quadratic_dilation_;
+  double min_search_factor_ = 0.0;
+  bool separate_quadratic_ = false;  ///< quadratic tables on their own, larger support
+  bool filter_linear_ = false;       ///< the search reaches beyond the linear support
+  std::vector<Vec3> quadratic_support_;
+  NeighbourList linear_neighbours_;  ///< filtered from the search list when separate_quadratic_
   std::map<int, ShapeFunctionTable> tables_;  ///< key: basis * 10 + order
   long pattern_version_ = 0;
   long rebuilds_ = 0;

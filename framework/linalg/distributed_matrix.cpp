@@ -375,7 +375,7 @@ void DistributedMatrix::add(GlobalId row, const GlobalId* cols, const double* va
     throw Error("DistributedMatrix::add: " + m.describe_missing_entry(target, row, cols, n));
 }
 
-void DistributedMatrix::set_local_ids(const std::vector<GlobalId>& local_ids) {
+void DistributedMatrix::set_local_ids(const std::vector<GlobalId>& local_ids, bool allow_unknown) {
   Impl& m = *impl_;
   if (m.state == Impl::State::no_pattern || m.state == Impl::State::building_pattern)
     m.require(Impl::State::filling, "set_local_ids");
@@ -394,8 +394,8 @@ void DistributedMatrix::set_local_ids(const std::vector<GlobalId>& local_ids) {
     t.shared_row[p] = m.shared_map->getLocalElement(id);
     t.owned_col[p] = owned_cols->getLocalElement(id);
     t.shared_col[p] = shared_cols->getLocalElement(id);
-    if (t.owned_row[p] == kInvalidLO && t.shared_row[p] == kInvalidLO && t.owned_col[p] == kInvalidLO &&
-        t.shared_col[p] == kInvalidLO) {
+    if (!allow_unknown && t.owned_row[p] == kInvalidLO && t.shared_row[p] == kInvalidLO &&
+        t.owned_col[p] == kInvalidLO && t.shared_col[p] == kInvalidLO) {
       t = {};
       throw Error("DistributedMatrix::set_local_ids: local particle " + std::to_string(p) + " (id " +
                   std::to_string(id) + ") is neither owned by this rank nor in its pattern");

@@ -63,8 +63,10 @@ class DistributedMatrix {
   /// Fast path for assembly loops over particles. `local_ids[p]` is the global id of local
   /// particle p (owned particles first, then ghosts, as in ParticleSet). Call after
   /// end_pattern(); stays valid until the next begin_pattern(). Every id must be owned by
-  /// this rank or appear in its pattern (as a row or a column).
-  void set_local_ids(const std::vector<GlobalId>& local_ids);
+  /// this rank or appear in its pattern (as a row or a column), unless `allow_unknown`:
+  /// then particles outside the pattern (ghosts beyond every support) are accepted and an
+  /// add_local() that uses one throws.
+  void set_local_ids(const std::vector<GlobalId>& local_ids, bool allow_unknown = false);
   /// As add(), with the row and the columns given as local particle indices (see
   /// set_local_ids): no global-id hash lookups (bench_solver_iterations prints both refill
   /// times).

@@ -35,6 +35,10 @@ Teuchos::ParameterList framework_valid_parameters() {
   add_real_array(d, "dilation", {1.5, 1.5, 1.5}, "spacing",
                  "Normalized dilation parameters DX, DY, DZ: support radius over particle spacing "
                  "(the paper recommends 1.4 to 1.8)", 3, 1.0, 6.0);
+  add_real_array(d, "quadratic_dilation", {0.0, 0.0, 0.0}, "spacing",
+                 "Dilation of quadratic-basis shape functions when they need a larger support than the linear "
+                 "ones (e.g. the quadratic Laplacian of the incompressible module); 0 = the same as dilation",
+                 3, 0.0, 6.0);
   add_choice(d, "basis", "linear", {"linear", "quadratic"},
              "Polynomial basis of the moving-least-squares shape functions (the paper: linear)");
   add_choice(d, "quadrature", "direct_nodal", {"direct_nodal"},
@@ -87,7 +91,12 @@ Teuchos::ParameterList case_valid_parameters(const ModuleRegistry& registry) {
   auto& modules = add_section(v, "modules", "Physics modules of this case; only those listed are constructed and run");
   for (const auto& f : registry) {
     auto& sub = add_section(modules, f.name, f.summary, /*optional=*/true);
-    sub.setParameters(f.valid_parameters());
+    // Assignment, not setParameters(): that one rebuilds nested sublists without their
+    // specs, so a module's own sections (and named sections) would go unchecked. The
+    // entry of `sub` keeps its own spec (optional section) either way.
+    const std::string name = sub.name();
+    sub = f.valid_parameters();
+    sub.setName(name);
   }
   return v;
 }

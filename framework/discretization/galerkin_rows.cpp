@@ -1,0 +1,111 @@
+#include "framework/discretization/galerkin_rows.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "framework/core/error.hpp"
+#include "framework/discretization/discretization.hpp"
+#include "framework/particles/particle_set.hpp"
+
+namespace ispg {
+
+namespace {
+void point_columns(const ParticleSet& ps, const ShapeFunctionTable& table, int K, std::vector<GlobalId>& cols) {
+  cols.clear();
+  for (int k = table.begin(K); k < table.end(K); ++k) cols.push_back(ps.global_id()[table.nodes[k]]);
+}
+}  // namespace
+
+DistributedMatrix make_galerkin_matrix(MPI_Comm comm, const ParticleSet& ps, const ShapeFunctionTable& test,
+                                       const ShapeFunctionTable& trial) {
+  const int n = ps.num_owned();
+  DistributedMatrix matrix(comm, std::vector<GlobalId>(ps.global_id().begin(), ps.global_id().begin() + n));
+  std::vector<GlobalId> cols;
+  matrix.begin_pattern();
+  for (int K = 0; K < n; ++K) {
+    point_columns(ps, trial, K, cols);
+    // Every test node of K couples to every trial node of K; K's own row also holds the
+    // collocation entries a row override may need (K is among its own nodes).
+    for (int a = test.begin(K); a < test.end(K); ++a)
+      matrix.add_pattern(ps.global_id()[test.nodes[a]], cols.data(), static_cast<int>(cols.size()));
+    matrix.add_pattern(ps.global_id()[K], cols.data(), static_cast<int>(cols.size()));
+  }
+  matrix.end_pattern();
+  matrix.set_local_ids(std::vector<GlobalId>(ps.global_id().begin(), ps.global_id().end()), true);
+  return matrix;
+}
+
+void fill_galerkin_matrix(DistributedMatrix& matrix, const ParticleSet& ps, const ShapeFunctionTable& test,
+                          const ShapeFunctionTable& trial, const std::function<double(int, int, int)>& term,
+                          const RowOverride& override) {
+  std::vector<LocalIndex> cols;
+  std::vector<double> vals;
+  matrix.zero();
+  const int n = ps.num_owned();
+  for (int K = 0; K < n; ++K) {
+    cols.assign(trial.nodes.begin() + trial.begin(K), trial.nodes.begin() + trial.end(K));
+    for (int a = test.begin(K); a < test.end(K); ++a) {
+      const LocalIndex I = test.nodes[a];
+      if (override.replaces && override.replaces(I)) continue;
+      vals.clear();
+      for (int b = trial.begin(K); b < trial.end(K); ++b) vals.push_back(term(K, a, b));
+      matrix.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
+    }
+  }
+  if (override.replaces) {
+    for (int I = 0; I < n; ++I) {
+      if (!override.replaces(I)) continue;
+      cols.assign(test.nodes.begin() + test.begin(I), test.nodes.begin() + test.end(I));
+      vals.clear();
+      for (int k = test.begin(I); k < test.end(I); ++k) vals.push_back(override.coefficient(I, k));
+      matrix.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
+    }
+  }
+  matrix.end_fill();
+}
+
+std::vector<int> entry_map(const ShapeFunctionTable& narrow, const ShapeFunctionTable& wide) {
+  if (narrow.num_points() != wide.num_points())
+    throw Error("entry_map: the tables have " + std::to_string(narrow.num_points()) + " and " +
+                std::to_string(wide.num_points()) + " points");
+  std::vector<int> map(wide.num_entries(), -1);
+  for (int p = 0; p < wide.num_points(); ++p) {
+    // Both rows list nodes in the order of the same candidate list, so one pass matches them.
+    int a = narrow.begin(p);
+    for (int k = wide.begin(p); k < wide.end(p) && a < narrow.end(p); ++k)
+      if (wide.nodes[k] == narrow.nodes[a]) map[k] = a++;
+    if (a != narrow.end(p))
+      throw Error("entry_map: row " + std::to_string(p) + " of the narrow table is not an ordered subset of the wide one");
+  }
+  return map;
+}
+
+}  // namespace ispg
+
+namespace ispg {
+
+namespace {
+template <class T, class Id>
+void load_impl(ParticleSet& ps, Discretization& disc, const ShapeFunctionTable& table, const std::vector<T>& f,
+               Id load, std::vector<T>& out, const T& zero) {
+  std::fill(out.begin(), out.end(), zero);
+  const auto& w = ps.volume();
+  for (int K = 0; K < ps.num_owned(); ++K) {
+    const T wf = w[K] * f[K];
+    for (int a = table.begin(K); a < table.end(K); ++a) out[table.nodes[a]] += table.value[a] * wf;
+  }
+  disc.reverse_add(ps, {load.index});
+}
+}  // namespace
+
+void galerkin_load(ParticleSet& ps, Discretization& disc, const ShapeFunctionTable& table, const std::vector<Vec3>& f,
+                   VectorFieldId load) {
+  load_impl(ps, disc, table, f, load, ps.vector(load), Vec3(Vec3::Zero()));
+}
+
+void galerkin_load(ParticleSet& ps, Discretization& disc, const ShapeFunctionTable& table,
+                   const std::vector<double>& f, ScalarFieldId load) {
+  load_impl(ps, disc, table, f, load, ps.scalar(load), 0.0);
+}
+
+}  // namespace ispg

@@ -1,0 +1,27 @@
+#include "physics/incompressible/flow_fields.hpp"
+
+namespace ispg {
+
+FlowFields FlowFields::add_to(ParticleSet& ps) {
+  FlowFields f;
+  f.velocity_coefficient = ps.add_vector({"velocity_coefficient", FieldType::Vector, "length/time",
+                                          "nodal velocity coefficients V_I (Eq. 14, 16, 29)", false, false});
+  f.projected_velocity = ps.add_vector({"projected_velocity", FieldType::Vector, "length/time",
+                                        "V^n: coefficients of the particle velocity in the current configuration",
+                                        false, false});
+  f.body_acceleration = ps.add_vector(
+      {"body_acceleration", FieldType::Vector, "length/time^2", "sum of the body forces per unit mass", false, false});
+  f.surface_normal = ps.add_vector({"surface_normal", FieldType::Vector, "1",
+                                    "outward unit normal of free-surface particles (zero elsewhere)", true, false});
+  f.load = ps.add_vector({"galerkin_load", FieldType::Vector, "", "scratch: Galerkin sums", false, false});
+  f.phi = ps.add_scalar({"phi", FieldType::Scalar, "pressure", "pressure increment phi of Eq. 8", true, false});
+  f.surface_pressure = ps.add_scalar({"surface_pressure", FieldType::Scalar, "pressure",
+                                      "p_fs of Eq. 12 (free-surface particles)", false, false});
+  f.lumped_mass = ps.add_scalar(
+      {"lumped_volume", FieldType::Scalar, "length^3", "scratch: row sums of the DNI mass matrix", false, false});
+  f.divergence = ps.add_scalar({"velocity_divergence", FieldType::Scalar, "1/time",
+                                "divergence of the corrected velocity field at the particle", true, false});
+  return f;
+}
+
+}  // namespace ispg

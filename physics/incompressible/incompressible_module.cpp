@@ -1,0 +1,182 @@
+#include "physics/incompressible/incompressible_module.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "framework/core/error.hpp"
+#include "framework/discretization/discretization.hpp"
+#include "framework/params/declare.hpp"
+#include "framework/run/simulation.hpp"
+#include "framework/shape/apply_shape_functions.hpp"
+#include "physics/incompressible/velocity_update.hpp"
+#include "physics/walls/walls_module.hpp"
+
+namespace ispg {
+
+Teuchos::ParameterList IncompressibleModule::valid_parameters() {
+  using namespace params;
+  Teuchos::ParameterList v;
+  add_choice(v, "laplacian", "quadratic_hessian", {"shape_hessian", "quadratic_hessian"},
+             "Second derivatives used for the Laplacians of Eq. 19 and 24: shape_hessian = of the "
+             "discretization's shape functions (the paper's with the linear basis; not consistent for "
+             "quadratic fields), quadratic_hessian = of a quadratic-basis MLS table (consistent)");
+  add_real(v, "alpha", 0.5, "",
+           "MCVISC: relaxation factor of the momentum-consistent velocity update (Eq. 31); 0 = least, "
+           "1 = most numerical dissipation",
+           0.0, 1.0);
+  add_real(v, "ambient_pressure", 0.0, "pressure", "p_air of Eq. 12: the gas pressure at the free surface");
+  add_real(v, "steady_speed", 0.0, "length/time",
+           "The flow is at steady state when the largest particle speed is below this (0: never)", 0.0);
+  add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
+  add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
+  add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
+  auto& s = add_section(v, "free_surface", "Free-surface particle detection (free_surface_detection.hpp)");
+  const FreeSurfaceParameters d;
+  add_real(s, "offset_threshold", d.offset_threshold, "",
+           "Candidates have a normalised neighbour centre-of-mass offset above this", 0.0, 1.0);
+  add_real(s, "cone_half_angle", d.cone_half_angle_degrees, "degree",
+           "A candidate is on the surface if no neighbour lies in this cone around its outward normal", 1.0,
+           89.0);
+  add_real(s, "contact_line_fraction", 0.5, "",
+           "A wall particle detected at the surface gets a free-surface (Dirichlet) row when the part of its "
+           "normal that does not point into a wall is at least this long (a contact line)",
+           0.0, 1.0);
+  return v;
+}
+
+IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simulation& sim)
+    : laplacian_(p.get<std::string>("laplacian") == "shape_hessian" ? LaplacianForm::shape_hessian
+                                                                     : LaplacianForm::quadratic_hessian),
+      alpha_(p.get<double>("alpha")),
+      ambient_pressure_(p.get<double>("ambient_pressure")),
+      steady_speed_(p.get<double>("steady_speed")),
+      contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
+      fields_(FlowFields::add_to(sim.particles())),
+      laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
+      prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver")),
+      pressure_(p.get<std::string>("pressure_solver")) {
+  const auto& s = p.sublist("free_surface");
+  surface_params_.offset_threshold = s.get<double>("offset_threshold");
+  surface_params_.cone_half_angle_degrees = s.get<double>("cone_half_angle");
+  // The detection's own radius (2.1 spacings, free_surface_detection.hpp) must be inside
+  // the neighbour lists, which otherwise reach only the kernel support.
+  sim.discretization().require_search_radius(surface_params_.support_factor);
+}
+
+IncompressibleModule::~IncompressibleModule() = default;
+
+void IncompressibleModule::initialise(Simulation& sim) {
+  if (Module* w = sim.find_module("walls")) walls_ = dynamic_cast<const WallsModule*>(w);
+  if (sim.material().density <= 0) throw InputError("module incompressible needs material.density > 0");
+}
+
+// Wall particles, free-surface particles, and which rows are Dirichlet rows.
+void IncompressibleModule::classify(Simulation& sim) {
+  auto& ps = sim.particles();
+  const int n = ps.num_owned();
+  if (walls_) walls_->classify(ps);
+  const FreeSurfaceResult surface = detect_free_surface(ps, sim.discretization().neighbours(), surface_params_);
+  auto& flags = ps.flags();
+  auto& normal = ps.vector(fields_.surface_normal);
+  dirichlet_.assign(n, 0);
+  long long count = 0;
+  for (int p = 0; p < n; ++p) {
+    bool free = surface.on_surface[p];
+    if (free && (flags[p] & kWallContact)) {
+      // Next to a wall the empty side may be the wall itself; only a normal with a part
+      // along the walls (a contact line) makes it a free-surface particle.
+      const Vec3 rest = walls_->free_part(ps.position()[p], ps.spacing()[p], surface.normal[p]);
+      free = rest.norm() >= contact_line_fraction_;
+    }
+    dirichlet_[p] = free;
+    if (free) {
+      flags[p] |= kFreeSurface;
+      normal[p] = surface.normal[p];
+      ++count;
+    } else {
+      flags[p] &= ~std::int64_t(kFreeSurface);
+      normal[p] = Vec3::Zero();
+    }
+  }
+  surface_count_ = sim.comm().sum(count);
+  sim.discretization().update_ghosts(ps, {ps.find_field("flags")});
+  if (walls_) walls_->classify(ps);  // ghosts' wall data from their own positions
+}
+
+void IncompressibleModule::run(Stage stage, Simulation& sim) {
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  switch (stage) {
+    case Stage::BeginStep: {
+      classify(sim);
+      auto& a = ps.vector(fields_.body_acceleration);
+      std::fill(a.begin(), a.end(), Vec3::Zero());
+      auto& pfs = ps.scalar(fields_.surface_pressure);
+      std::fill(pfs.begin(), pfs.end(), ambient_pressure_);
+      disc.update_ghosts(ps, {ps.find_field("pressure")});
+      break;
+    }
+    case Stage::Predict: {
+      // The Laplacian table first: it asks for the shape table with second derivatives,
+      // which then also serves the requests for values and gradients.
+      std::vector<char> interior(n);
+      for (int p = 0; p < n; ++p) interior[p] = !dirichlet_[p] && !(ps.flags()[p] & kWallContact);
+      lap_ = &laplacian_table_.build(sim, interior);
+      prediction_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, walls_, alpha_ < 1.0);
+      break;
+    }
+    case Stage::Project: {
+      last_pressure_ = pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_);
+      break;
+    }
+    case Stage::Correct: {
+      const auto& shape = disc.shape_functions(ps, 1);
+      correct_velocity(sim, fields_, shape, walls_);
+      auto& div = ps.scalar(fields_.divergence);
+      for (int p = 0; p < n; ++p) div[p] = divergence(shape, p, ps.vector(fields_.velocity_coefficient));
+      break;
+    }
+    case Stage::Move:
+      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, alpha_ < 1.0, walls_);
+      break;
+    default: break;
+  }
+}
+
+double IncompressibleModule::max_time_step(const Simulation& sim) const {
+  const auto& ps = sim.particles();
+  double limit = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    const double speed = std::max(ps.velocity()[p].norm(), ps.smoothed_velocity()[p].norm());
+    if (speed > 0) limit = std::min(limit, ps.spacing()[p] / speed);
+  }
+  return sim.comm().min(limit);
+}
+
+bool IncompressibleModule::at_steady_state(const Simulation&) const {
+  return steady_speed_ > 0 && max_speed_ < steady_speed_;
+}
+
+void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const {
+  const auto& ps = sim.particles();
+  Vec3 momentum = Vec3::Zero();
+  double div2 = 0, vol = 0;
+  const auto& div = ps.scalar(fields_.divergence);
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    momentum += sim.material().density * ps.volume()[p] * ps.velocity()[p];
+    div2 += ps.volume()[p] * div[p] * div[p];
+    vol += ps.volume()[p];
+  }
+  m.set("max_speed", max_speed_, "length/time", "largest smoothed particle speed");
+  m.set("momentum_x", sim.comm().sum(momentum.x()), "mass*length/time", "total linear momentum, x");
+  m.set("momentum_y", sim.comm().sum(momentum.y()), "mass*length/time", "total linear momentum, y");
+  m.set("momentum_z", sim.comm().sum(momentum.z()), "mass*length/time", "total linear momentum, z");
+  m.set("divergence_rms", std::sqrt(sim.comm().sum(div2) / sim.comm().sum(vol)), "1/time",
+        "volume-weighted RMS of div v^h after the correction");
+  m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
+  m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
+}
+
+}  // namespace ispg

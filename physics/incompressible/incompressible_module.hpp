@@ -1,0 +1,81 @@
+#pragma once
+// Module "incompressible": incompressible viscous free-surface flow by the paper's
+// second-order generalized rotational incremental pressure-correction scheme (Sec. 2.2)
+// on the MLS particle discretization (Sec. 3.2-3.5). One step, by stage:
+//
+//   BeginStep  wall particles (module walls, if listed), free-surface particles
+//              (free_surface_detection.hpp), body forces and p_fs reset
+//   Predict    velocity prediction, Eq. 15-21 (velocity_prediction.hpp)
+//   Project    phi from Eq. 24-26 and the pressure update Eq. 27 (pressure_poisson.hpp)
+//   Correct    velocity correction, Eq. 29 (velocity_update.hpp)
+//   Move       motion with the smoothed velocity, Eq. 30, and the momentum-consistent
+//              update of the particle velocities, Eq. 31
+//
+// Other modules plug in through shared fields: gravity adds to body_acceleration in
+// Forces; surface tension adds the curvature pressure to surface_pressure in Boundary.
+//
+// Step-size limit (max_time_step): the advective CFL  min h / max |v^h|. Viscosity is
+// implicit and the pressure is solved for, so neither limits the step.
+#include <Teuchos_ParameterList.hpp>
+
+#include <memory>
+#include <string>
+
+#include "framework/modules/module.hpp"
+#include "framework/shape/basis.hpp"
+#include "physics/incompressible/flow_fields.hpp"
+#include "physics/incompressible/free_surface_detection.hpp"
+#include "physics/incompressible/laplacian_table.hpp"
+#include "physics/incompressible/pressure_poisson.hpp"
+#include "physics/incompressible/velocity_prediction.hpp"
+
+namespace ispg {
+
+class WallsModule;
+
+/// Which second derivatives form the Laplacian of Eq. 19 and 24.
+enum class LaplacianForm {
+  shape_hessian,      ///< of the discretization's shape functions (the paper, linear basis)
+  quadratic_hessian,  ///< of a quadratic-basis MLS table (reproduces quadratic fields)
+};
+
+class IncompressibleModule : public Module {
+ public:
+  static Teuchos::ParameterList valid_parameters();
+  IncompressibleModule(const Teuchos::ParameterList& params, Simulation& sim);
+  ~IncompressibleModule() override;
+
+  std::vector<Stage> stages() const override {
+    return {Stage::BeginStep, Stage::Predict, Stage::Project, Stage::Correct, Stage::Move};
+  }
+  void initialise(Simulation& sim) override;
+  void run(Stage stage, Simulation& sim) override;
+  double max_time_step(const Simulation& sim) const override;
+  bool at_steady_state(const Simulation& sim) const override;
+  void add_metrics(const Simulation& sim, Metrics& metrics) const override;
+
+  const FlowFields& fields() const { return fields_; }
+  LaplacianForm laplacian_form() const { return laplacian_; }
+
+ private:
+  void classify(Simulation& sim);
+
+  LaplacianForm laplacian_;
+  double alpha_;
+  double ambient_pressure_;
+  double steady_speed_;
+  FreeSurfaceParameters surface_params_;
+  double contact_line_fraction_;
+  FlowFields fields_;
+  LaplacianTable laplacian_table_;
+  const ShapeFunctionTable* lap_ = nullptr;  ///< this step's Laplacian table
+  VelocityPrediction prediction_;
+  PressurePoisson pressure_;
+  const WallsModule* walls_ = nullptr;
+  std::vector<char> dirichlet_;
+  PressureStepReport last_pressure_;
+  double max_speed_ = 0.0;
+  long long surface_count_ = 0;
+};
+
+}  // namespace ispg

@@ -1,0 +1,109 @@
+#include "physics/incompressible/pressure_poisson.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "framework/discretization/collocation_rows.hpp"
+#include "framework/discretization/discretization.hpp"
+#include "framework/linalg/linear_solver.hpp"
+#include "framework/run/simulation.hpp"
+#include "framework/shape/apply_shape_functions.hpp"
+#include "physics/walls/walls_module.hpp"
+
+namespace ispg {
+
+PressurePoisson::~PressurePoisson() = default;
+
+namespace {
+enum class RowKind { interior, dirichlet, wall, pinned };
+}
+
+PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
+                                        const ShapeFunctionTable& lap, const std::vector<char>& dirichlet,
+                                        const WallsModule* walls) {
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  const double dt = sim.dt();
+  const double rho = sim.material().density;
+  const double mu = sim.material().viscosity;
+  const auto& flags = ps.flags();
+  const auto& h = ps.spacing();
+  const auto& V = ps.vector(f.velocity_coefficient);
+
+  PressureStepReport report;
+  std::vector<RowKind> kind(n, RowKind::interior);
+  long long local_dirichlet = 0;
+  for (int p = 0; p < n; ++p) {
+    if (dirichlet[p]) {
+      kind[p] = RowKind::dirichlet;
+      ++local_dirichlet;
+    } else if (walls && (flags[p] & kWallContact)) {
+      kind[p] = RowKind::wall;
+    }
+  }
+  report.dirichlet_rows = sim.comm().sum(local_dirichlet);
+  if (report.dirichlet_rows == 0) {
+    // Pin the particle of smallest global id (one rank owns it).
+    long long smallest = std::numeric_limits<long long>::max();
+    for (int p = 0; p < n; ++p) smallest = std::min<long long>(smallest, ps.global_id()[p]);
+    const long long global_smallest = -sim.comm().max(-smallest);
+    for (int p = 0; p < n; ++p)
+      if (ps.global_id()[p] == global_smallest) kind[p] = RowKind::pinned;
+    report.pinned = true;
+  }
+  long long walls_here = 0, interior_here = 0;
+  for (int p = 0; p < n; ++p) {
+    walls_here += kind[p] == RowKind::wall;
+    interior_here += kind[p] == RowKind::interior;
+  }
+  report.wall_rows = sim.comm().sum(walls_here);
+  report.interior_rows = sim.comm().sum(interior_here);
+
+  if (!matrix_ || pattern_version_ != disc.pattern_version()) {
+    matrix_ = std::make_unique<DistributedMatrix>(make_collocation_matrix(sim.comm().raw(), ps, lap));
+    pattern_version_ = disc.pattern_version();
+  }
+  const auto& wall_normal = walls ? ps.vector(walls->wall_normal_field()) : V;  // unused without walls
+  fill_collocation_matrix(*matrix_, ps, lap, [&](int p, int k) {
+    switch (kind[p]) {
+      case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
+      case RowKind::wall: return h[p] * wall_normal[p].dot(lap.gradient[k]);
+      case RowKind::dirichlet: return lap.value[k];
+      case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;
+    }
+    return 0.0;
+  });
+
+  const auto& pressure = ps.pressure();
+  const auto& p_fs = ps.scalar(f.surface_pressure);
+  std::vector<double> divergence_star(n), p_interp(n), b(n), phi(n);
+  for (int p = 0; p < n; ++p) {
+    divergence_star[p] = divergence(shape, p, V);
+    p_interp[p] = interpolate(lap, p, pressure);
+    switch (kind[p]) {
+      case RowKind::interior: b[p] = h[p] * h[p] * rho / dt * divergence_star[p]; break;
+      case RowKind::wall: b[p] = h[p] * rho / dt * wall_normal[p].dot(interpolate(shape, p, V)); break;
+      case RowKind::dirichlet: b[p] = p_fs[p] - p_interp[p] + mu * divergence_star[p]; break;
+      case RowKind::pinned: b[p] = 0.0; break;
+    }
+  }
+  auto& phi_field = ps.scalar(f.phi);
+  std::copy(phi_field.begin(), phi_field.begin() + n, phi.begin());
+  Teuchos::ParameterList defaults;
+  defaults.set("solver", std::string("gmres"));
+  defaults.set("preconditioner", std::string("ifpack2_ilut"));
+  defaults.set("tolerance", 1e-10);
+  sim.record_solve(sim.solver(solver_name_, defaults).solve(*matrix_, b, phi));
+  std::copy(phi.begin(), phi.end(), phi_field.begin());
+  disc.update_ghosts(ps, {f.phi.index});
+
+  // Eq. 27, evaluated at the particles; the values are the next step's coefficients.
+  std::vector<double> p_new(n);
+  for (int p = 0; p < n; ++p) p_new[p] = interpolate(lap, p, phi_field) + p_interp[p] - mu * divergence_star[p];
+  std::copy(p_new.begin(), p_new.end(), ps.pressure().begin());
+  disc.update_ghosts(ps, {ps.find_field("pressure")});
+  return report;
+}
+
+}  // namespace ispg

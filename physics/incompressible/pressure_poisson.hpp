@@ -1,0 +1,71 @@
+#pragma once
+// The pressure step of the second-order rotational incremental pressure-correction scheme
+// (paper Sec. 3.3, Eq. 24-27), by collocation at the particles. One row per particle, by
+// kind:
+//   interior:      (dt / rho) lap phi^h(x_I) = div v*^h(x_I)                      (Eq. 24)
+//   free surface:  phi^h(x_I) = p_fs(x_I) - p^h(x_I) + mu div v*^h(x_I)           (Eq. 25)
+//   wall:          n_w(x_I) . grad phi^h(x_I) = (rho / dt) n_w . v*^h(x_I)          (Eq. 26)
+// Eq. 26 has a zero right-hand side because the paper's v* already satisfies the wall
+// condition; here v* keeps its normal component (velocity_prediction.hpp says why), and
+// the right-hand side is what v^{n+1} . n_w = 0 and Eq. 7 give (the two agree when
+// n_w . v* = 0; the wall is at rest).
+// Then the new pressure at the particles
+//   p^{n+1}(x_I) = phi^h(x_I) + p^h(x_I) - mu div v*^h(x_I)                        (Eq. 27)
+// whose values become the coefficients p_I of the next step, as the paper prescribes.
+//
+// The Laplacian is pluggable (the module's `laplacian` key): second derivatives of the
+// discretization's own shape functions (the paper's, with the linear basis), or of a
+// quadratic-basis MLS table, which reproduces quadratic fields (consistent). Either way
+// it acts on the nodal coefficients phi_J.
+//
+// Every row uses the Laplacian's table (values and gradients too), so phi has one
+// representation within the solve, and Eq. 27 interpolates with it; the velocity
+// divergence comes from the shape table that represents the velocity.
+//
+// Rows are scaled to O(1) diagonals (interior by h^2, wall by h), which changes nothing
+// in the solution and helps the incomplete factorisation. A problem with no Dirichlet row
+// (a periodic box, a closed full container) fixes phi at the particle of smallest global
+// id to 0, which removes the constant null space; the pressure is then defined up to a
+// constant, as it physically is.
+//
+// Free-surface particles that are also wall particles (at a contact line) get the
+// Dirichlet row: the gas is on their free side.
+#include <memory>
+#include <string>
+
+#include "framework/linalg/distributed_matrix.hpp"
+#include "framework/shape/shape_function_table.hpp"
+#include "physics/incompressible/flow_fields.hpp"
+
+namespace ispg {
+
+class Simulation;
+class WallsModule;
+
+/// What the pressure step reports for the module's metrics.
+struct PressureStepReport {
+  long long dirichlet_rows = 0;
+  long long wall_rows = 0;
+  long long interior_rows = 0;
+  bool pinned = false;  ///< no Dirichlet row: one particle's phi fixed to 0
+};
+
+class PressurePoisson {
+ public:
+  explicit PressurePoisson(std::string solver_name) : solver_name_(std::move(solver_name)) {}
+  ~PressurePoisson();
+
+  /// Solves for phi (field fields.phi, owned and ghosts) with v* = fields.velocity_coefficient
+  /// and updates the pressure coefficients (Eq. 27). `dirichlet[p]` marks the owned
+  /// particles with a Dirichlet row; wall rows are the other particles with kWallContact.
+  PressureStepReport run(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
+                         const ShapeFunctionTable& laplacian, const std::vector<char>& dirichlet,
+                         const WallsModule* walls);
+
+ private:
+  std::string solver_name_;
+  std::unique_ptr<DistributedMatrix> matrix_;
+  long pattern_version_ = -1;
+};
+
+}  // namespace ispg

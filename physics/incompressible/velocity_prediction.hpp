@@ -1,0 +1,71 @@
+#pragma once
+// The velocity-prediction step (paper Sec. 3.2, Eq. 15-21): the Galerkin weak form of
+// Eq. (6) with the MLS shape functions as test and trial functions and direct nodal
+// integration (the particles are the quadrature points, weight w_K = particle volume):
+//
+//   (M / dt + K) V* = P / dt + F^p + F^g                                   (Eq. 16)
+//   M_IJ = sum_K w_K Psi_I(x_K) Psi_J(x_K)                                (Eq. 17)
+//   P_I  = sum_K w_K Psi_I(x_K) v-hat_K                                    (Eq. 18)
+//   K_IJ = -nu sum_K w_K Psi_I(x_K) lap Psi_J(x_K)                         (Eq. 19)
+//   F^p_I = -1/rho sum_K w_K Psi_I(x_K) grad p^h(x_K)                      (Eq. 20)
+//   F^g_I = sum_K w_K Psi_I(x_K) a_K    (a: body acceleration, Eq. 21)
+//
+// (nu = mu / rho; the paper's m-hat_K and its 1/rho factors give the same equations for a
+// fluid of one density.) Each velocity component is one solve with the same matrix.
+//
+// The step also solves M V^n = P: V^n are the coefficients that represent the particle
+// velocities v-hat^n in the current configuration. Eq. (31) updates v-hat with the
+// increment V^{n+1} - V^n; with this V^n the smoothed momentum sum_K w_K v^h(x_K) equals
+// the particle momentum sum_K w_K v-hat_K exactly (sum over I of M V^n = P, partition of
+// unity), which is what makes the update momentum-consistent. (Skipped when alpha = 1,
+// where Eq. 31 does not use V^n.)
+//
+// Walls. The paper adjusts the predicted velocity at walls after the solve (its ref. [18]).
+// Here the normal component is left alone: the pressure step's wall rows carry it
+// (pressure_poisson.hpp), and the correction brings it to zero. Removing it from V*
+// instead, as the paper's zero Neumann condition presumes, puts the whole wall
+// constraint into a divergence jump between the wall layer and the next one, which the
+// MLS divergence sees only in part: a resting column then sinks (measured in the
+// hydrostatic case: half the hydrostatic pressure after the first step). On a no-slip
+// wall particle the tangential components of v^h(x_I) are set to zero by replacing their
+// rows (per component; exact for walls normal to an axis).
+#include <array>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "framework/linalg/distributed_matrix.hpp"
+#include "framework/shape/shape_function_table.hpp"
+#include "physics/incompressible/flow_fields.hpp"
+
+namespace ispg {
+
+class Simulation;
+class WallsModule;
+
+class VelocityPrediction {
+ public:
+  VelocityPrediction(std::string solver_name, std::string projection_solver_name)
+      : solver_name_(std::move(solver_name)), projection_solver_name_(std::move(projection_solver_name)) {}
+  ~VelocityPrediction();
+
+  /// Computes V^n (when `need_projection`) into fields.projected_velocity and V* into
+  /// fields.velocity_coefficient (owned and ghosts). `shape` gives values and gradients,
+  /// `laplacian` the second derivatives used for K (the same nodes as `shape`).
+  void run(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
+           const ShapeFunctionTable& laplacian, const WallsModule* walls, bool need_projection);
+
+ private:
+  void ensure_pattern(Simulation& sim, const ShapeFunctionTable& shape, const ShapeFunctionTable& lap);
+  void solve_component(Simulation& sim, const std::string& solver, DistributedMatrix& matrix,
+                       const std::vector<Vec3>& rhs, std::vector<Vec3>& x, int component, bool symmetric);
+  void solve_components(Simulation& sim, const std::string& solver, DistributedMatrix& matrix,
+                        const std::vector<Vec3>& rhs, std::vector<Vec3>& x, bool symmetric);
+
+  std::string solver_name_, projection_solver_name_;
+  std::unique_ptr<DistributedMatrix> mass_;
+  std::array<std::unique_ptr<DistributedMatrix>, 3> system_;  ///< one per component with no-slip rows
+  long pattern_version_ = -1;
+};
+
+}  // namespace ispg

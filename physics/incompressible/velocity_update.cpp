@@ -1,0 +1,91 @@
+#include "physics/incompressible/velocity_update.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "framework/core/error.hpp"
+#include "framework/discretization/discretization.hpp"
+#include "framework/discretization/galerkin_rows.hpp"
+#include "framework/run/simulation.hpp"
+#include "framework/shape/apply_shape_functions.hpp"
+#include "physics/walls/walls_module.hpp"
+
+namespace ispg {
+
+namespace {
+// Applies the wall velocity condition to v of owned particle p.
+void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3& v) {
+  if (!walls || !(ps.flags()[p] & kWallContact)) return;
+  if (walls->boundary_of(ps, p) == WallBoundaryCondition::no_slip) {
+    v = Vec3::Zero();
+    return;
+  }
+  const Vec3& n = ps.vector(walls->wall_normal_field())[p];
+  const double into = v.dot(n);
+  if (into < 0) v -= into * n;
+}
+}  // namespace
+
+void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
+                      const WallsModule* walls) {
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  const double dt = sim.dt();
+  const double rho = sim.material().density;
+  const auto& phi = ps.scalar(f.phi);
+
+  std::vector<Vec3> grad_phi(ps.num_local(), Vec3::Zero());
+  for (int K = 0; K < n; ++K) grad_phi[K] = gradient(shape, K, phi);
+  galerkin_load(ps, disc, shape, grad_phi, f.load);
+  galerkin_load(ps, disc, shape, std::vector<double>(ps.num_local(), 1.0), f.lumped_mass);
+
+  auto& V = ps.vector(f.velocity_coefficient);
+  const auto& load = ps.vector(f.load);
+  const auto& lumped = ps.scalar(f.lumped_mass);
+  for (int I = 0; I < n; ++I) {
+    // The row sum is close to the particle volume; a small or negative one means the
+    // shape functions are degenerate (too few neighbours for the basis).
+    if (!(lumped[I] > 0.05 * ps.volume()[I])) {
+      throw InstabilityError("velocity correction (Eq. 29): particle " + std::to_string(I) + " (id " +
+                             std::to_string(ps.global_id()[I]) + ") has a lumped mass " +
+                             std::to_string(lumped[I]) + " against its volume " + std::to_string(ps.volume()[I]) +
+                             "; the particle has too few neighbours (increase discretization.dilation)");
+    }
+    V[I] -= dt / rho * load[I] / lumped[I];
+    // What the projection leaves of a flow into the wall is removed (both conditions).
+    if (walls && (ps.flags()[I] & kWallContact)) {
+      const Vec3& nw = ps.vector(walls->wall_normal_field())[I];
+      const double into = V[I].dot(nw);
+      if (into < 0) V[I] -= into * nw;
+    }
+  }
+  disc.update_ghosts(ps, {f.velocity_coefficient.index});
+}
+
+double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape, double alpha,
+                      bool have_projection, const WallsModule* walls) {
+  auto& ps = sim.particles();
+  const int n = ps.num_owned();
+  const double dt = sim.dt();
+  const auto& V = ps.vector(f.velocity_coefficient);
+  const auto& Vn = ps.vector(f.projected_velocity);
+  auto& v_hat = ps.velocity();
+  auto& v_smooth = ps.smoothed_velocity();
+  double vmax = 0;
+  for (int j = 0; j < n; ++j) {
+    Vec3 vs = interpolate(shape, j, V);
+    Vec3 increment = have_projection ? Vec3(vs - interpolate(shape, j, Vn)) : Vec3(Vec3::Zero());
+    wall_condition(ps, walls, j, vs);
+    v_smooth[j] = vs;
+    v_hat[j] = (1 - alpha) * (v_hat[j] + increment) + alpha * vs;
+    wall_condition(ps, walls, j, v_hat[j]);
+    vmax = std::max(vmax, vs.norm());
+  }
+  for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j];
+  if (walls) walls->keep_out(ps, {VectorFieldId{ps.find_field("velocity")}, VectorFieldId{ps.find_field("smoothed_velocity")}});
+  sim.particles_moved();
+  return sim.comm().max(vmax);
+}
+
+}  // namespace ispg

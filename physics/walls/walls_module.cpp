@@ -1,0 +1,104 @@
+#include "physics/walls/walls_module.hpp"
+
+#include "framework/core/error.hpp"
+#include "framework/params/declare.hpp"
+#include "framework/run/simulation.hpp"
+#include "geometry/walls/wall_parameters.hpp"
+
+namespace ispg {
+
+Teuchos::ParameterList WallsModule::valid_parameters() {
+  using namespace params;
+  Teuchos::ParameterList v;
+  declare_wall_parameters(add_named_sections(v, "surfaces", "The walls, one user-named section each"));
+  add_real(v, "contact_distance", 0.51, "spacing",
+           "A particle nearer a wall than this many spacings is a wall particle (Neumann pressure row, "
+           "velocity condition)",
+           0.0, 2.0);
+  add_real(v, "min_distance", 0.0, "spacing",
+           "After each move, particles are put back at least this many spacings from every wall", 0.0, 0.5);
+  return v;
+}
+
+WallsModule::WallsModule(const Teuchos::ParameterList& p, Simulation& sim)
+    : walls_(make_wall_set(p.sublist("surfaces"))),
+      contact_distance_(p.get<double>("contact_distance")),
+      min_distance_(p.get<double>("min_distance")) {
+  if (walls_.empty())
+    throw InputError("module walls: no wall given; add a section under modules.walls.surfaces");
+  auto& ps = sim.particles();
+  wall_normal_ = ps.add_vector({"wall_normal", FieldType::Vector, "1",
+                                "unit normal of the nearest wall, into the fluid (wall particles only)", true, false});
+  wall_index_ = ps.add_integer(
+      {"wall_index", FieldType::Integer, "", "index of the nearest wall (wall particles), else -1", false, false});
+}
+
+void WallsModule::classify(ParticleSet& ps) const {
+  auto& flags = ps.flags();
+  auto& normal = ps.vector(wall_normal_);
+  auto& index = ps.integer(wall_index_);
+  for (int p = 0; p < ps.num_local(); ++p) {
+    const NearestWall near = walls_.nearest(ps.position()[p]);
+    if (near.signed_distance < contact_distance_ * ps.spacing()[p]) {
+      flags[p] |= kWallContact;
+      normal[p] = walls_.wall(near.index).normal(ps.position()[p]);
+      index[p] = static_cast<std::int64_t>(near.index);
+    } else {
+      flags[p] &= ~std::int64_t(kWallContact);
+      normal[p] = Vec3::Zero();
+      index[p] = -1;
+    }
+  }
+}
+
+int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& velocities) const {
+  int moved = 0;
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    Vec3& x = ps.position()[p];
+    const Vec3 y = walls_.project_out(x, min_distance_ * ps.spacing()[p]);
+    if (y == x) continue;
+    ++moved;
+    x = y;
+    // The particle was stopped by the wall nearest its new place: it keeps no velocity into it.
+    const NearestWall near = walls_.nearest(x);
+    const Vec3 n = walls_.wall(near.index).normal(x);
+    for (const auto& id : velocities) {
+      Vec3& v = ps.vector(id)[p];
+      const double vn = v.dot(n);
+      if (vn < 0) v -= vn * n;
+    }
+  }
+  last_pushed_ += moved;
+  return moved;
+}
+
+Vec3 WallsModule::free_part(const Vec3& x, double h, Vec3 n) const {
+  const double reach = contact_distance_ * h;
+  for (std::size_t i = 0; i < walls_.size(); ++i) {
+    // A box answers with its nearest face only; probing again from points stepped inward
+    // along the faces found so far finds the other faces of an edge or a corner.
+    Vec3 probe = x;
+    for (int face = 0; face < 3; ++face) {
+      const WallPointQuery q = walls_.wall(i).query(probe);
+      const double distance = (x - q.closest_point).dot(q.normal);
+      if (distance >= reach) break;
+      const double into = n.dot(q.normal);  // < 0: n points into this face
+      if (into < 0) n -= into * q.normal;
+      probe += 2.0 * reach * q.normal;
+    }
+  }
+  return n;
+}
+
+WallBoundaryCondition WallsModule::boundary_of(const ParticleSet& ps, int p) const {
+  const auto i = ps.integer(wall_index_)[p];
+  if (i < 0) throw Error("WallsModule::boundary_of: particle " + std::to_string(p) + " is not a wall particle");
+  return walls_.properties(static_cast<std::size_t>(i)).boundary;
+}
+
+void WallsModule::add_metrics(const Simulation& sim, Metrics& m) const {
+  m.set("wall_pushbacks", double(sim.comm().sum(static_cast<double>(last_pushed_))), "",
+        "particles put back on the fluid side of a wall since the start (this rank count)");
+}
+
+}  // namespace ispg

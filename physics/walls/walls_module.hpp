@@ -1,0 +1,69 @@
+#pragma once
+// Module "walls": the rigid walls that bound the fluid (planes and boxes; the paper's
+// *DEFINE_FP_TO_SURFACE_COUPLING surfaces) with their boundary condition (SBC: free or no
+// slip) and static contact angle (SCA).
+//
+// The module has no stage of its own: it is a service the flow modules call at the points
+// of their step where walls matter, so the order in which a case lists modules does not
+// change the result:
+//  - classify(): which particles are wall particles (ParticleFlag::kWallContact), with the
+//    wall's fluid-side normal n_w and the wall's index, for every local particle (owned and
+//    ghosts, so Galerkin rows can be replaced consistently on every rank);
+//  - keep_out(): after the particles moved, puts every particle back on the fluid side,
+//    at least min_distance from every wall (no particle ever crosses a wall).
+//
+// A particle is a wall particle when its distance to the nearest wall is below
+// contact_distance times its spacing. The default 0.51 takes the first layer of a cloud
+// whose particles sit on cell centres (distance h/2) as well as particles placed on the
+// wall itself (node placement, distance 0), as when nodes come from a solid mesh.
+#include <Teuchos_ParameterList.hpp>
+
+#include <vector>
+
+#include "framework/modules/module.hpp"
+#include "framework/particles/particle_set.hpp"
+#include "geometry/walls/wall_set.hpp"
+
+namespace ispg {
+
+class WallsModule : public Module {
+ public:
+  static Teuchos::ParameterList valid_parameters();
+  WallsModule(const Teuchos::ParameterList& params, Simulation& sim);
+
+  std::vector<Stage> stages() const override { return {}; }
+  void run(Stage, Simulation&) override {}
+  void add_metrics(const Simulation& sim, Metrics& metrics) const override;
+
+  const WallSet& walls() const { return walls_; }
+
+  /// Sets kWallContact and the fields wall_normal / wall_index on every local particle.
+  /// Purely local (walls are known to every rank).
+  void classify(ParticleSet& particles) const;
+  /// Moves owned particles that are closer than min_distance to a wall (or behind it) back
+  /// to min_distance along the wall normal, and removes the velocity component into that
+  /// wall from `velocities` (each vector field given, owned entries). Returns the number
+  /// of particles moved on this rank.
+  int keep_out(ParticleSet& particles, const std::vector<VectorFieldId>& velocities) const;
+
+  /// What is left of an outward surface normal n at x once the parts pointing into the
+  /// walls within contact distance (h the spacing) are removed: a particle in a corner
+  /// whose "empty side" is only the walls gets almost nothing back, a particle at a
+  /// contact line keeps the direction along the wall towards the gas.
+  Vec3 free_part(const Vec3& x, double h, Vec3 n) const;
+
+  VectorFieldId wall_normal_field() const { return wall_normal_; }
+  IntegerFieldId wall_index_field() const { return wall_index_; }
+  /// The boundary condition of local particle p's wall; p must be a wall particle.
+  WallBoundaryCondition boundary_of(const ParticleSet& particles, int p) const;
+
+ private:
+  WallSet walls_;
+  double contact_distance_;
+  double min_distance_;
+  VectorFieldId wall_normal_;
+  IntegerFieldId wall_index_;
+  mutable long last_pushed_ = 0;
+};
+
+}  // namespace ispg
