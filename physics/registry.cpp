@@ -6,6 +6,7 @@
 #include "physics/gravity/gravity_module.hpp"
 #include "physics/incompressible/incompressible_module.hpp"
 #include "physics/poisson/poisson_module.hpp"
+#include "physics/verification/hydrostatic_reference.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -22,6 +23,9 @@ const ModuleRegistry& module_registry() {
        &create_module<GravityModule>},
       {"walls", "Rigid walls: planes and boxes with free- or no-slip conditions and contact angles",
        &WallsModule::valid_parameters, &create_module<WallsModule>},
+      // Verification references: exact or published solutions compared with the run.
+      {"hydrostatic_reference", "Verification: a column at rest against p = rho g (H - z)",
+       &HydrostaticReference::valid_parameters, &create_module<HydrostaticReference>},
   };
   return modules;
 }

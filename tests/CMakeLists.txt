@@ -39,3 +39,4 @@ foreach(src ${ISPG_MPI_TESTS})
 endforeach()
 
 add_subdirectory(cli)
+add_subdirectory(verification)

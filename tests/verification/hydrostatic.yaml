@@ -9,7 +9,7 @@ scene:
     column:
       shape: box
       min: [0, 0, 0]
-      max: [0.5, 0.25, 1.0]
+      max: [0.5, 0.2, 1.0]
       spacing: 0.05          # 20 cells over the height (21 node layers)
       placement: nodes
 material:
@@ -28,9 +28,11 @@ time:
 modules:
   walls:
     surfaces:
-      tank: {type: box, min: [0, 0, 0], max: [0.5, 0.25, 2.0], boundary: free_slip}
+      tank: {type: box, min: [0, 0, 0], max: [0.5, 0.2, 2.0], boundary: free_slip}
   gravity:
     acceleration: [0, 0, -1]
   incompressible: {}
+  hydrostatic_reference:
+    height: 1.0
 output:
   interval: 1.0
