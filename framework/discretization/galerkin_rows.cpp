@@ -64,6 +64,45 @@ void fill_galerkin_matrix(DistributedMatrix& matrix, const ParticleSet& ps, cons
   matrix.end_fill();
 }
 
+GalerkinAssembly::GalerkinAssembly(MPI_Comm comm, const ParticleSet& ps, const ShapeFunctionTable& test,
+                                   const ShapeFunctionTable& trial)
+    : matrix_(make_galerkin_matrix(comm, ps, test, trial)),
+      test_entries_(test.num_entries()),
+      trial_entries_(trial.num_entries()) {
+  const int n = ps.num_owned();
+  base_.assign(1, 0);
+  for (int K = 0; K < n; ++K)
+    base_.push_back(base_.back() + std::int64_t(test.end(K) - test.begin(K)) * (trial.end(K) - trial.begin(K)));
+  slots_.resize(static_cast<std::size_t>(base_.back()));
+  std::vector<LocalIndex> cols;
+  for (int K = 0; K < n; ++K) {
+    cols.assign(trial.nodes.begin() + trial.begin(K), trial.nodes.begin() + trial.end(K));
+    std::int32_t* slot = slots_.data() + base_[K];
+    for (int a = test.begin(K); a < test.end(K); ++a, slot += cols.size())
+      matrix_.locate_local(test.nodes[a], cols.data(), static_cast<int>(cols.size()), slot);
+  }
+}
+
+void GalerkinAssembly::check_tables(const ShapeFunctionTable& test, const ShapeFunctionTable& trial, int n) const {
+  if (test.num_points() != n || trial.num_points() != n || test.num_entries() != test_entries_ ||
+      trial.num_entries() != trial_entries_)
+    throw Error("GalerkinAssembly::fill: the tables do not match the pattern the assembly was built on");
+}
+
+void GalerkinAssembly::add_override_rows(const ParticleSet& ps, const ShapeFunctionTable& test,
+                                         const RowOverride& override) {
+  if (!override.replaces) return;
+  std::vector<LocalIndex> cols;
+  std::vector<double> vals;
+  for (int I = 0; I < ps.num_owned(); ++I) {
+    if (!override.replaces(I)) continue;
+    cols.assign(test.nodes.begin() + test.begin(I), test.nodes.begin() + test.end(I));
+    vals.clear();
+    for (int k = test.begin(I); k < test.end(I); ++k) vals.push_back(override.coefficient(I, k));
+    matrix_.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
+  }
+}
+
 std::vector<int> entry_map(const ShapeFunctionTable& narrow, const ShapeFunctionTable& wide) {
   if (narrow.num_points() != wide.num_points())
     throw Error("entry_map: the tables have " + std::to_string(narrow.num_points()) + " and " +

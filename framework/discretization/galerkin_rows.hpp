@@ -4,7 +4,9 @@
 // every pair of nodes (I, J) of K's shape-function table. Rows I may be ghosts (owned by
 // another rank, or periodic images): DistributedMatrix sums their contributions into the
 // owners (Export-ADD), so the graph is the "two-ring" of the neighbour lists.
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/particles/particle_set.hpp"
@@ -40,6 +42,48 @@ struct RowOverride {
 void fill_galerkin_matrix(DistributedMatrix& matrix, const ParticleSet& particles, const ShapeFunctionTable& test,
                           const ShapeFunctionTable& trial, const std::function<double(int K, int a, int b)>& term,
                           const RowOverride& override = RowOverride{});
+
+/// A Galerkin matrix with its assembly map: the value slot of every (K, a, b) term is
+/// looked up once per pattern, so a refill is one multiply-add per term (the refill runs
+/// every step, since the particles move; a lookup per entry costs a binary search in a
+/// row of a few hundred entries). The map holds n_test * n_trial 32-bit slots per
+/// quadrature point (about 6 kB per particle with a linear test row of ~21 nodes and a
+/// quadratic trial row of ~68).
+class GalerkinAssembly {
+ public:
+  GalerkinAssembly(MPI_Comm comm, const ParticleSet& particles, const ShapeFunctionTable& test,
+                   const ShapeFunctionTable& trial);
+
+  DistributedMatrix& matrix() { return matrix_; }
+
+  /// As fill_galerkin_matrix(), with the term inlined. Collective (ends the fill).
+  template <class Term>
+  void fill(const ParticleSet& particles, const ShapeFunctionTable& test, const ShapeFunctionTable& trial,
+            const Term& term, const RowOverride& override = RowOverride{}) {
+    matrix_.zero();
+    const int n = static_cast<int>(base_.size()) - 1;
+    check_tables(test, trial, n);
+    for (int K = 0; K < n; ++K) {
+      const std::int32_t* slot = slots_.data() + base_[K];
+      const int trial_count = trial.end(K) - trial.begin(K);
+      for (int a = test.begin(K); a < test.end(K); ++a, slot += trial_count) {
+        if (override.replaces && override.replaces(test.nodes[a])) continue;
+        for (int b = trial.begin(K), j = 0; b < trial.end(K); ++b, ++j) matrix_.add_at(slot[j], term(K, a, b));
+      }
+    }
+    add_override_rows(particles, test, override);
+    matrix_.end_fill();
+  }
+
+ private:
+  void check_tables(const ShapeFunctionTable& test, const ShapeFunctionTable& trial, int n) const;
+  void add_override_rows(const ParticleSet& particles, const ShapeFunctionTable& test, const RowOverride& override);
+
+  DistributedMatrix matrix_;
+  std::vector<std::int64_t> base_;  ///< first slot of quadrature point K
+  std::vector<std::int32_t> slots_;
+  std::size_t test_entries_ = 0, trial_entries_ = 0;
+};
 
 /// For every entry k of `wide`, the entry of `narrow` with the same point and node, or -1:
 /// lets a term combine a function of one table with one of another (same points; each

@@ -436,6 +436,44 @@ void DistributedMatrix::add_local(LocalIndex row, const LocalIndex* cols, const 
   }
 }
 
+void DistributedMatrix::locate_local(LocalIndex row, const LocalIndex* cols, int n, std::int32_t* out) const {
+  const Impl& m = *impl_;
+  const auto& t = m.translation;
+  const auto count = static_cast<LocalIndex>(t.ids.size());
+  if (row < 0 || row >= count)
+    throw Error("DistributedMatrix::locate_local: local row " + std::to_string(row) + " outside [0, " +
+                std::to_string(count) + ") given to set_local_ids");
+  const auto r = static_cast<std::size_t>(row);
+  const bool owned = t.owned_row[r] != kInvalidLO;
+  if (!owned && t.shared_row[r] == kInvalidLO)
+    throw Error("DistributedMatrix::locate_local: row of local particle " + std::to_string(row) + " (id " +
+                std::to_string(t.ids[r]) + ") is neither owned by this rank nor declared with add_pattern");
+  const auto& direct = owned ? m.owned_direct : m.shared_direct;
+  const std::vector<TpetraLO>& col_of = owned ? t.owned_col : t.shared_col;
+  const auto local_row = static_cast<std::size_t>(owned ? t.owned_row[r] : t.shared_row[r]);
+  const auto first = direct.cols.begin() + static_cast<std::ptrdiff_t>(direct.row_start[local_row]);
+  const auto last = direct.cols.begin() + static_cast<std::ptrdiff_t>(direct.row_start[local_row + 1]);
+  for (int k = 0; k < n; ++k) {
+    const TpetraLO c = cols[k] >= 0 && cols[k] < count ? col_of[static_cast<std::size_t>(cols[k])] : kInvalidLO;
+    const auto it = std::lower_bound(first, last, c);
+    if (c == kInvalidLO || it == last || *it != c)
+      throw Error("DistributedMatrix::locate_local: entry (local " + std::to_string(row) + ", local " +
+                  std::to_string(cols[k]) + ") is not in the pattern");
+    const auto index = static_cast<std::int32_t>(it - direct.cols.begin());
+    // Owned entries are slots >= 0, shared ones -1, -2, ...
+    out[k] = owned ? index : -index - 1;
+  }
+}
+
+void DistributedMatrix::add_at(std::int32_t slot, double value) {
+  Impl& m = *impl_;
+  if (slot >= 0) {
+    m.owned_direct.values[slot] += value;
+  } else {
+    m.shared_direct.values[-(slot + 1)] += value;
+  }
+}
+
 void DistributedMatrix::end_fill() {
   Impl& m = *impl_;
   m.require(Impl::State::filling, "end_fill");

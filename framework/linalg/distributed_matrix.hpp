@@ -72,6 +72,13 @@ class DistributedMatrix {
   /// times).
   void add_local(LocalIndex row, const LocalIndex* cols, const double* vals, int n);
 
+  /// Where entry (row, cols[k]) (local particle indices, see set_local_ids) lives in the
+  /// value arrays, for assembly loops that refill the same graph many times: out[k] is a
+  /// slot for add_at(). Valid until the next begin_pattern(). Throws like add_local() for an
+  /// entry outside the pattern.
+  void locate_local(LocalIndex row, const LocalIndex* cols, int n, std::int32_t* out) const;
+  /// Sums `value` into the entry at `slot` (from locate_local); purely local, no checks.
+  void add_at(std::int32_t slot, double value);
   /// Sends the contributions to rows owned elsewhere to their owners and completes the
   /// matrix (collective). The matrix can then be applied and solved with.
   void end_fill();

@@ -28,6 +28,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_real(v, "ambient_pressure", 0.0, "pressure", "p_air of Eq. 12: the gas pressure at the free surface");
   add_real(v, "steady_speed", 0.0, "length/time",
            "The flow is at steady state when the largest particle speed is below this (0: never)", 0.0);
+  add_boolean(v, "remove_net_pressure_force", true,
+              "With no walls in the case: remove the residual net force that the DNI sums of the pressure "
+              "gradients (Eq. 20, 28) leave, so a free body keeps its linear momentum to round-off "
+              "(velocity_prediction.hpp: remove_net_force)");
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -54,7 +58,8 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       fields_(FlowFields::add_to(sim.particles())),
       laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
-      prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver")),
+      remove_net_force_(p.get<bool>("remove_net_pressure_force") && !sim.parameters().sublist("modules").isSublist("walls")),
+      prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"), remove_net_force_),
       pressure_(p.get<std::string>("pressure_solver")) {
   const auto& s = p.sublist("free_surface");
   surface_params_.offset_threshold = s.get<double>("offset_threshold");
@@ -133,7 +138,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
     }
     case Stage::Correct: {
       const auto& shape = disc.shape_functions(ps, 1);
-      correct_velocity(sim, fields_, shape, walls_);
+      correct_velocity(sim, fields_, shape, walls_, remove_net_force_);
       auto& div = ps.scalar(fields_.divergence);
       for (int p = 0; p < n; ++p) div[p] = divergence(shape, p, ps.vector(fields_.velocity_coefficient));
       break;
@@ -177,6 +182,7 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
         "volume-weighted RMS of div v^h after the correction");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
+  if (last_pressure_.pinned) m.set("pressure_pinned", 1.0, "", "no Dirichlet row: phi fixed at one particle");
 }
 
 }  // namespace ispg

@@ -67,6 +67,7 @@ class IncompressibleModule : public Module {
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;
   FlowFields fields_;
+  bool remove_net_force_;
   LaplacianTable laplacian_table_;
   const ShapeFunctionTable* lap_ = nullptr;  ///< this step's Laplacian table
   VelocityPrediction prediction_;

@@ -18,8 +18,11 @@ void VelocityPrediction::ensure_pattern(Simulation& sim, const ShapeFunctionTabl
   auto& disc = sim.discretization();
   if (system_[0] && pattern_version_ == disc.pattern_version()) return;
   const MPI_Comm comm = sim.comm().raw();
-  mass_ = std::make_unique<DistributedMatrix>(make_galerkin_matrix(comm, sim.particles(), shape, shape));
-  for (auto& m : system_) m = std::make_unique<DistributedMatrix>(make_galerkin_matrix(comm, sim.particles(), shape, lap));
+  mass_ = std::make_unique<GalerkinAssembly>(comm, sim.particles(), shape, shape);
+  // The per-component matrices of no-slip rows are made when a case has such rows.
+  system_[0] = std::make_unique<GalerkinAssembly>(comm, sim.particles(), shape, lap);
+  system_[1].reset();
+  system_[2].reset();
   pattern_version_ = disc.pattern_version();
 }
 
@@ -46,6 +49,19 @@ void VelocityPrediction::solve_components(Simulation& sim, const std::string& so
   for (int c = 0; c < 3; ++c) solve_component(sim, solver, matrix, rhs, x, c, symmetric);
 }
 
+void remove_net_force(const Simulation& sim, std::vector<Vec3>& f) {
+  const auto& ps = sim.particles();
+  Vec3 net = Vec3::Zero();
+  double volume = 0;
+  for (int K = 0; K < ps.num_owned(); ++K) {
+    net += ps.volume()[K] * f[K];
+    volume += ps.volume()[K];
+  }
+  const Vec3 mean = Vec3(sim.comm().sum(net.x()), sim.comm().sum(net.y()), sim.comm().sum(net.z())) /
+                    sim.comm().sum(volume);
+  for (int K = 0; K < ps.num_owned(); ++K) f[K] -= mean;
+}
+
 void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
                              const ShapeFunctionTable& lap, const WallsModule* walls, bool need_projection) {
   auto& ps = sim.particles();
@@ -64,13 +80,18 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
   // Matrices (Eq. 17, 19). The Laplacian table may be another (quadratic, wider) table:
   // its rows hold the shape table's nodes, and `linear_of` finds them.
   const auto& w = ps.volume();
-  fill_galerkin_matrix(*mass_, ps, shape, shape,
-                       [&](int K, int a, int b) { return w[K] * shape.value[a] * shape.value[b]; });
-  const std::vector<int> linear_of = &lap == &shape ? std::vector<int>() : entry_map(shape, lap);
-  auto trial_value = [&](int b) {
-    if (linear_of.empty()) return shape.value[b];
-    return linear_of[b] < 0 ? 0.0 : shape.value[linear_of[b]];
-  };
+  mass_->fill(ps, shape, shape, [&](int K, int a, int b) { return w[K] * shape.value[a] * shape.value[b]; });
+  // Per trial entry: the shape function's value at that node (0 where the trial table
+  // reaches beyond the shape table) and the Laplacian.
+  std::vector<double> trial_value_of(lap.num_entries()), lap_trace(lap.num_entries());
+  {
+    const std::vector<int> linear_of = &lap == &shape ? std::vector<int>() : entry_map(shape, lap);
+    for (std::size_t b = 0; b < lap.num_entries(); ++b) {
+      trial_value_of[b] = linear_of.empty() ? shape.value[b] : linear_of[b] < 0 ? 0.0 : shape.value[linear_of[b]];
+      lap_trace[b] = lap.hessian[b].trace();
+    }
+  }
+  auto trial_value = [&](int b) { return trial_value_of[b]; };
   // No slip: the tangential components of v^h(x_I) vanish on a no-slip wall particle.
   // Rows are replaced per component, so this is exact for walls normal to an axis
   // (component c is tangential when |n_c| < 0.5); the normal component keeps its Galerkin
@@ -82,21 +103,25 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
   any_no_slip = sim.comm().max(any_no_slip ? 1 : 0) > 0;
   const int matrices = any_no_slip ? 3 : 1;
   for (int c = 0; c < matrices; ++c) {
+    if (!system_[c]) system_[c] = std::make_unique<GalerkinAssembly>(sim.comm().raw(), ps, shape, lap);
     RowOverride dirichlet;
     if (any_no_slip) {
       dirichlet.replaces = [&, c](int I) { return tangential_dirichlet(I, c); };
       dirichlet.coefficient = [&](int, int k) { return shape.value[k]; };
     }
-    fill_galerkin_matrix(
-        *system_[c], ps, shape, lap,
-        [&](int K, int a, int b) { return w[K] * shape.value[a] * (trial_value(b) / dt - nu * lap.hessian[b].trace()); },
+    system_[c]->fill(
+        ps, shape, lap,
+        [&](int K, int a, int b) { return w[K] * shape.value[a] * (trial_value(b) / dt - nu * lap_trace[b]); },
         dirichlet);
   }
 
   // Loads (Eq. 18, 20, 21): P from v-hat, the forces from grad p^h and the body forces.
   std::vector<Vec3> force(ps.num_local(), Vec3::Zero());
   const auto& accel = ps.vector(f.body_acceleration);
-  for (int K = 0; K < n; ++K) force[K] = accel[K] - gradient(shape, K, ps.pressure()) / rho;
+  std::vector<Vec3> pressure_force(ps.num_local(), Vec3::Zero());
+  for (int K = 0; K < n; ++K) pressure_force[K] = -gradient(shape, K, ps.pressure()) / rho;
+  if (remove_net_force_) remove_net_force(sim, pressure_force);
+  for (int K = 0; K < n; ++K) force[K] = accel[K] + pressure_force[K];
 
   auto& V = ps.vector(f.velocity_coefficient);
   auto& Vn = ps.vector(f.projected_velocity);
@@ -104,7 +129,7 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
   std::vector<Vec3> momentum(ps.vector(f.load).begin(), ps.vector(f.load).begin() + n);
   if (need_projection) {
     for (int p = 0; p < n; ++p) Vn[p] = ps.velocity()[p];  // initial guess
-    solve_components(sim, projection_solver_name_, *mass_, momentum, Vn, true);
+    solve_components(sim, projection_solver_name_, mass_->matrix(), momentum, Vn, true);
   }
 
   galerkin_load(ps, disc, shape, force, f.load);
@@ -115,9 +140,9 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
       if (tangential_dirichlet(p, c)) rhs[p][c] = 0.0;  // a resting wall
   for (int p = 0; p < n; ++p) V[p] = need_projection ? Vn[p] : ps.velocity()[p];
   if (matrices == 1) {
-    solve_components(sim, solver_name_, *system_[0], rhs, V, false);
+    solve_components(sim, solver_name_, system_[0]->matrix(), rhs, V, false);
   } else {
-    for (int c = 0; c < 3; ++c) solve_component(sim, solver_name_, *system_[c], rhs, V, c, false);
+    for (int c = 0; c < 3; ++c) solve_component(sim, solver_name_, system_[c]->matrix(), rhs, V, c, false);
   }
   disc.update_ghosts(ps, {f.velocity_coefficient.index, f.projected_velocity.index});
 }

@@ -34,7 +34,9 @@
 #include <string>
 #include <utility>
 
+#include "framework/discretization/galerkin_rows.hpp"
 #include "framework/linalg/distributed_matrix.hpp"
+#include "framework/core/types.hpp"
 #include "framework/shape/shape_function_table.hpp"
 #include "physics/incompressible/flow_fields.hpp"
 
@@ -43,10 +45,20 @@ namespace ispg {
 class Simulation;
 class WallsModule;
 
+/// Subtracts the volume-weighted mean from a force per unit mass at the owned quadrature
+/// points, so that its Galerkin load sums to zero (sum_I Psi_I = 1). Used for the pressure
+/// forces of a body no wall touches: their exact sum is the integral of p_fs n over the
+/// closed free surface, zero for a uniform p_fs, while the DNI sum of Eq. 20 or 28 leaves
+/// a residual of the order of the integration error, which would change the total momentum.
+/// Collective.
+void remove_net_force(const Simulation& sim, std::vector<Vec3>& force);
+
 class VelocityPrediction {
  public:
-  VelocityPrediction(std::string solver_name, std::string projection_solver_name)
-      : solver_name_(std::move(solver_name)), projection_solver_name_(std::move(projection_solver_name)) {}
+  VelocityPrediction(std::string solver_name, std::string projection_solver_name, bool remove_net_force)
+      : solver_name_(std::move(solver_name)),
+        projection_solver_name_(std::move(projection_solver_name)),
+        remove_net_force_(remove_net_force) {}
   ~VelocityPrediction();
 
   /// Computes V^n (when `need_projection`) into fields.projected_velocity and V* into
@@ -63,8 +75,9 @@ class VelocityPrediction {
                         const std::vector<Vec3>& rhs, std::vector<Vec3>& x, bool symmetric);
 
   std::string solver_name_, projection_solver_name_;
-  std::unique_ptr<DistributedMatrix> mass_;
-  std::array<std::unique_ptr<DistributedMatrix>, 3> system_;  ///< one per component with no-slip rows
+  bool remove_net_force_;
+  std::unique_ptr<GalerkinAssembly> mass_;
+  std::array<std::unique_ptr<GalerkinAssembly>, 3> system_;  ///< one per component with no-slip rows
   long pattern_version_ = -1;
 };
 

@@ -8,6 +8,7 @@
 #include "framework/discretization/galerkin_rows.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
+#include "physics/incompressible/velocity_prediction.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -27,7 +28,7 @@ void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3
 }  // namespace
 
 void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
-                      const WallsModule* walls) {
+                      const WallsModule* walls, bool remove_net) {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
@@ -37,6 +38,7 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
 
   std::vector<Vec3> grad_phi(ps.num_local(), Vec3::Zero());
   for (int K = 0; K < n; ++K) grad_phi[K] = gradient(shape, K, phi);
+  if (remove_net) remove_net_force(sim, grad_phi);
   galerkin_load(ps, disc, shape, grad_phi, f.load);
   galerkin_load(ps, disc, shape, std::vector<double>(ps.num_local(), 1.0), f.lumped_mass);
 

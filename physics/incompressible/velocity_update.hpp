@@ -24,9 +24,10 @@ namespace ispg {
 class Simulation;
 class WallsModule;
 
-/// Eq. 29: corrects fields.velocity_coefficient (owned and ghosts) with grad phi.
+/// Eq. 29: corrects fields.velocity_coefficient (owned and ghosts) with grad phi. With
+/// `remove_net` the correction forces sum to zero (remove_net_force, no walls).
 void correct_velocity(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
-                      const WallsModule* walls);
+                      const WallsModule* walls, bool remove_net);
 
 /// Eq. 30-31: sets smoothed_velocity, updates velocity (v-hat) and moves the owned particles,
 /// then keeps them out of the walls. Returns the largest |v^h| (global).
