@@ -7,6 +7,7 @@
 #include "physics/incompressible/incompressible_module.hpp"
 #include "physics/poisson/poisson_module.hpp"
 #include "physics/verification/hydrostatic_reference.hpp"
+#include "physics/verification/poiseuille_reference.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -26,6 +27,8 @@ const ModuleRegistry& module_registry() {
       // Verification references: exact or published solutions compared with the run.
       {"hydrostatic_reference", "Verification: a column at rest against p = rho g (H - z)",
        &HydrostaticReference::valid_parameters, &create_module<HydrostaticReference>},
+      {"poiseuille_reference", "Verification: start-up of body-force-driven Poiseuille flow against its series solution",
+       &PoiseuilleReference::valid_parameters, &create_module<PoiseuilleReference>},
   };
   return modules;
 }

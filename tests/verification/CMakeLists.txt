@@ -11,3 +11,4 @@ function(ispg_verification name)
 endfunction()
 
 ispg_verification(hydrostatic)
+ispg_verification(poiseuille)
