@@ -8,6 +8,7 @@
 #include "physics/poisson/poisson_module.hpp"
 #include "physics/verification/hydrostatic_reference.hpp"
 #include "physics/verification/poiseuille_reference.hpp"
+#include "physics/verification/taylor_green_reference.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -29,6 +30,8 @@ const ModuleRegistry& module_registry() {
        &HydrostaticReference::valid_parameters, &create_module<HydrostaticReference>},
       {"poiseuille_reference", "Verification: start-up of body-force-driven Poiseuille flow against its series solution",
        &PoiseuilleReference::valid_parameters, &create_module<PoiseuilleReference>},
+      {"taylor_green_reference", "Verification: the decaying 2D Taylor-Green vortex in a periodic box",
+       &TaylorGreenReference::valid_parameters, &create_module<TaylorGreenReference>},
   };
   return modules;
 }

@@ -12,3 +12,4 @@ endfunction()
 
 ispg_verification(hydrostatic)
 ispg_verification(poiseuille)
+ispg_verification(taylor_green)
