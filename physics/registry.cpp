@@ -6,6 +6,7 @@
 #include "physics/gravity/gravity_module.hpp"
 #include "physics/incompressible/incompressible_module.hpp"
 #include "physics/poisson/poisson_module.hpp"
+#include "physics/verification/dam_break_reference.hpp"
 #include "physics/verification/hydrostatic_reference.hpp"
 #include "physics/verification/poiseuille_reference.hpp"
 #include "physics/verification/taylor_green_reference.hpp"
@@ -32,6 +33,8 @@ const ModuleRegistry& module_registry() {
        &PoiseuilleReference::valid_parameters, &create_module<PoiseuilleReference>},
       {"taylor_green_reference", "Verification: the decaying 2D Taylor-Green vortex in a periodic box",
        &TaylorGreenReference::valid_parameters, &create_module<TaylorGreenReference>},
+      {"dam_break_reference", "Verification: collapsing water column, front and residual height (Martin and Moyce 1952)",
+       &DamBreakReference::valid_parameters, &create_module<DamBreakReference>},
   };
   return modules;
 }

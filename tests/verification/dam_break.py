@@ -1,0 +1,135 @@
+"""verification.dam_break: Martin and Moyce's (1952) collapsing water column, n^2 = 2.
+
+Limits (issue 3): the surge front Z = x/a within 5% of their table for T = t sqrt(2g/a) <= 3;
+the residual column height H = eta/(n^2 a) within 5% of their table for tau = t sqrt(g/a)
+<= 2; particle-volume drift <= 0.1%. Three resolutions (10, 16, 20 particles across a).
+The module dam_break_reference measures Z and H every step (history.csv; its header says
+how); this driver interpolates that history linearly at the tables' times.
+"""
+import contextlib
+import csv
+import io
+import os
+import re
+import sys
+import time
+
+from verification_lib import Checks, arguments, finish, run, run_record
+
+# Martin, J. C. and Moyce, W. J. (1952), Phil. Trans. R. Soc. A 244, 312-324, column of
+# width a = 2.25 in, n^2 = 2 (as transcribed in the project's validation.md, section 4).
+FRONT_TABLE = [  # (T, Z)
+    (0.41, 1.11), (0.84, 1.22), (1.19, 1.44), (1.43, 1.67), (1.63, 1.89), (1.83, 2.11),
+    (1.98, 2.33), (2.20, 2.56), (2.32, 2.78), (2.51, 3.00), (2.65, 3.22), (2.83, 3.44),
+    (2.98, 3.67), (3.11, 3.89), (3.33, 4.11)]
+HEIGHT_TABLE = [  # (tau, H)
+    (0.56, 0.94), (0.77, 0.89), (0.93, 0.83), (1.08, 0.78), (1.28, 0.72), (1.46, 0.67),
+    (1.66, 0.61), (1.84, 0.56), (2.00, 0.50), (2.21, 0.44), (2.45, 0.39), (2.70, 0.33),
+    (3.06, 0.28), (3.44, 0.22), (4.20, 0.17), (5.25, 0.11), (7.40, 0.06)]
+FRONT_T_MAX = 3.0
+HEIGHT_TAU_MAX = 2.0
+LIMIT = 0.05
+LAYERS_ACROSS_SLAB = 3  # thin periodic direction y
+END_T = 3.1 - 1e-9  # the case's end_time is T = 3.1
+MAX_DT_PER_SPACING = 0.2  # max_dt = 0.2 h sqrt(a/g): below the CFL step 0.5 h / 2 sqrt(g a) late in the run
+
+
+def interpolate(history, time_column, value_column, when):
+    """The history's value at scaled time `when` (linear between the rows around it)."""
+    for before, after in zip(history, history[1:]):
+        t0, t1 = before[time_column], after[time_column]
+        if t0 <= when <= t1:
+            w = (when - t0) / (t1 - t0) if t1 > t0 else 0.0
+            return before[value_column] + w * (after[value_column] - before[value_column])
+    raise SystemExit("history does not reach %s = %g (ends at %g)" % (time_column, when, history[-1][time_column]))
+
+
+def compare(history, time_column, value_column, table, until):
+    rows = []
+    for when, ref in table:
+        if when > until or when > history[-1][time_column]:
+            continue  # beyond the limit, or beyond the end of a failed run
+        sim = interpolate(history, time_column, value_column, when)
+        rows.append({"time": when, "simulated": sim, "reference": ref, "relative_error": (sim - ref) / ref})
+    return rows
+
+
+def read_history(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def run_case(args, n):
+    """One resolution. A run the solver stops (an ispg::Error, e.g. a singular MLS moment
+    matrix) is kept: its history up to the failure is compared and the error recorded."""
+    h = 1.0 / n
+    thickness = LAYERS_ACROSS_SLAB * h
+    label = "n%d" % n
+    overrides = {
+        "scene.blocks.column.spacing": h,
+        "scene.blocks.column.max": "[1.0,%.17g,2.0]" % thickness,
+        "scene.domain.max": "[7,%.17g,3]" % thickness,
+        "time.max_dt": MAX_DT_PER_SPACING * h,
+    }
+    log = io.StringIO()
+    started = time.time()
+    try:
+        with contextlib.redirect_stdout(log):
+            summary, history = run(args, label, overrides)
+        sys.stdout.write(log.getvalue())
+        r = run_record(summary)
+        r["error"] = ""
+    except SystemExit as failure:
+        history = read_history(os.path.join(args.out, label, "history.csv"))
+        errors = [line for line in log.getvalue().splitlines() if "error" in line]
+        steps = int(history[-1]["step"])
+        counts = re.findall(r"(\d+) particles on", log.getvalue())
+        particles = int(counts[-1]) if counts else 0
+        wall = time.time() - started
+        r = {"particles": particles, "steps": steps, "wall_seconds": wall,
+             "seconds_per_particle_step": wall / max(1, particles * steps),
+             "volume_drift": (history[-1]["total_volume"] - history[0]["total_volume"]) / history[0]["total_volume"],
+             "status": "failed", "error": errors[-1] if errors else str(failure)}
+        print("%-12s FAILED at t = %g (T = %g): %s" % (label, history[-1]["time"], history[-1]["time_front"],
+                                                      r["error"]))
+    front = compare(history, "time_front", "front_position", FRONT_TABLE, FRONT_T_MAX)
+    height = compare(history, "time_column", "column_height", HEIGHT_TABLE, HEIGHT_TAU_MAX)
+    r.update(particles_across=n, spacing=h, max_dt=MAX_DT_PER_SPACING * h,
+             front=front, height=height,
+             front_points=len(front), height_points=len(height),
+             front_max_relative_error=max([abs(e["relative_error"]) for e in front], default=0.0),
+             height_max_relative_error=max([abs(e["relative_error"]) for e in height], default=0.0),
+             front_detached_max=max(row["front_detached"] for row in history),
+             end_time_front=history[-1]["time_front"])
+    print("  T      Z_sim   Z_ref   rel.err   |  tau    H_sim   H_ref   rel.err")
+    for i in range(max(len(front), len(height))):
+        f = ("%5.2f  %6.3f  %6.2f  %+7.3f" % (front[i]["time"], front[i]["simulated"], front[i]["reference"],
+                                             front[i]["relative_error"])) if i < len(front) else " " * 29
+        g = ("%5.2f  %6.3f  %6.2f  %+7.3f" % (height[i]["time"], height[i]["simulated"], height[i]["reference"],
+                                             height[i]["relative_error"])) if i < len(height) else ""
+        print("  " + f + "   |  " + g)
+    return r
+
+
+args = arguments(__doc__)
+resolutions = [10, 16, 20]  # particles across a
+record = {"runs": [], "units": "a = g = rho = 1", "limit_relative_error": LIMIT,
+          "front_table_points": sum(1 for t, _ in FRONT_TABLE if t <= FRONT_T_MAX),
+          "height_table_points": sum(1 for t, _ in HEIGHT_TABLE if t <= HEIGHT_TAU_MAX)}
+for n in resolutions:
+    record["runs"].append(run_case(args, n))
+
+checks = Checks()
+for r in record["runs"]:
+    tag = "(%d across a)" % r["particles_across"]
+    checks.at_least("run reached T = t sqrt(2g/a) " + tag, r["end_time_front"], END_T)
+    checks.at_least("front table points compared, T <= 3 " + tag, r["front_points"], record["front_table_points"])
+    checks.at_least("height table points compared, tau <= 2 " + tag, r["height_points"],
+                    record["height_table_points"])
+    # The errors over the points a failed run did reach (the coverage checks above fail it).
+    if r["front_points"]:
+        checks.at_most("front Z rel. error, T <= 3 " + tag, r["front_max_relative_error"], LIMIT)
+    if r["height_points"]:
+        checks.at_most("column H rel. error, tau <= 2 " + tag, r["height_max_relative_error"], LIMIT)
+    checks.at_most("particle volume drift " + tag, abs(r["volume_drift"]), 1e-3)
+finish(args, "dam_break", record, checks)

@@ -1,0 +1,51 @@
+# Verification: Martin and Moyce's (1952) collapsing water column, width a and height n^2 a
+# (n^2 = 2), against a wall on a dry floor, in units a = g = rho = 1. A thin slab: three
+# particle layers, periodic in y, so the flow is the experiment's 2D channel flow. The floor
+# and the left wall are free slip (the experiment's floor friction and the gate are left
+# out); the floor runs 6 a to a far right wall the front does not reach before T = 3.1.
+# Viscosity 1e-3 (Re = sqrt(g a) a rho / mu = 1000; water in the experiment is ~4e4, so the
+# flow is inertial either way). The particles sit on cell centres, h/2 from the walls.
+case:
+  name: dam_break
+  description: Collapse of a 1 x 2 water column on a free-slip floor (Martin and Moyce 1952)
+  units: a = g = rho = 1
+scene:
+  blocks:
+    column:
+      shape: box
+      min: [0, 0, 0]
+      max: [1.0, 0.3, 2.0]   # y: three layers of the spacing (the driver sets it per resolution)
+      spacing: 0.1           # 10 particles across a
+      placement: cells
+  domain:
+    periodic: [y]
+    min: [-1, 0, -1]
+    max: [7, 0.3, 3]         # y period = the slab thickness
+material:
+  density: 1.0
+  viscosity: 0.001
+discretization:
+  kernel: cubic_sphere
+  dilation: [1.5, 1.5, 1.5]
+  quadratic_dilation: [2.2, 2.2, 2.2]
+time:
+  end_time: 2.1920310216782974   # T = t sqrt(2 g / a) = 3.1
+  dt: 0.001
+  step_control: adaptive     # CFL from the flow module, sqrt(h / g) from gravity
+  safety: 0.5
+  max_dt: 0.02               # 0.2 h (the driver sets it per resolution); resolves the tables' times
+modules:
+  walls:
+    surfaces:
+      floor: {type: plane, point: [0, 0, 0], normal: [0, 0, 1], boundary: free_slip}
+      left: {type: plane, point: [0, 0, 0], normal: [1, 0, 0], boundary: free_slip}
+      right: {type: plane, point: [6, 0, 0], normal: [-1, 0, 0], boundary: free_slip}
+  gravity:
+    acceleration: [0, 0, -1]
+  incompressible: {}
+  dam_break_reference:
+    width: 1.0
+    height_ratio: 2.0
+    floor_length: 6.0
+output:
+  interval: 0.25
