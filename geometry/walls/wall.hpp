@@ -7,6 +7,7 @@
 // WallSet::project_out uses it so that no particle crosses a wall.
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "framework/core/types.hpp"
 #include "framework/parallel/bounding_box.hpp"
@@ -37,6 +38,14 @@ class Wall {
   /// Axis-aligned box that holds the whole wall surface; unbounded axes are +-infinity
   /// (a plane), so a caller can cull walls that are far from a region.
   virtual BoundingBox bounding_box() const = 0;
+
+  /// The fluid-side unit normals of the pieces of the wall surface that lie nearer than
+  /// `reach` to x, appended to `normals`: the nearest piece only, unless a wall has
+  /// several faces that meet near x (a box's edges and corners), which then all count.
+  virtual void near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals) const {
+    const WallPointQuery q = query(x);
+    if (q.signed_distance < reach) normals.push_back(q.normal);
+  }
 
   double signed_distance(const Vec3& x) const { return query(x).signed_distance; }
   Vec3 closest_point(const Vec3& x) const { return query(x).closest_point; }

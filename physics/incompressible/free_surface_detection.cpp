@@ -69,8 +69,8 @@ double wendland_c2(double q) {
 
 /// Pass 2 of the header: true when no neighbour J of particle i within `radius` lies in
 /// the cone (x_J - x_I) . axis > |x_J - x_I| cos(theta) around the unit `axis`.
-bool cone_is_empty(const std::vector<Vec3>& positions, const NeighbourList& neighbours, int i, double radius,
-                   const Vec3& axis, double cos_cone) {
+bool cone_is_empty_cos(const std::vector<Vec3>& positions, const NeighbourList& neighbours, int i, double radius,
+                       const Vec3& axis, double cos_cone) {
   for (int k = neighbours.begin(i); k < neighbours.end(i); ++k) {
     const LocalIndex j = neighbours.neighbours[k];
     if (j == i) continue;
@@ -83,6 +83,11 @@ bool cone_is_empty(const std::vector<Vec3>& positions, const NeighbourList& neig
 }
 
 }  // namespace
+
+bool cone_is_empty(const std::vector<Vec3>& positions, const NeighbourList& neighbours, int i, double radius,
+                   const Vec3& axis, double cone_half_angle_degrees) {
+  return cone_is_empty_cos(positions, neighbours, i, radius, axis, std::cos(cone_half_angle_degrees * kPi / 180.0));
+}
 
 FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const std::vector<double>& spacing,
                                       const NeighbourList& neighbours, const FreeSurfaceParameters& params) {
@@ -145,7 +150,7 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
       continue;
     }
     if (c_norm > params.offset_threshold) {
-      if (cone_is_empty(positions, neighbours, i, radius, n, cos_cone)) {
+      if (cone_is_empty_cos(positions, neighbours, i, radius, n, cos_cone)) {
         result.on_surface[i] = 1;
         result.normal[i] = n;
       }
@@ -168,7 +173,7 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
         Vec3 axis = eigen.eigenvectors().col(0).normalized();
         if (axis.dot(n) < 0.0) axis = -axis;  // the outward side when the offset has one
         for (const Vec3& side : {axis, Vec3(-axis)}) {
-          if (cone_is_empty(positions, neighbours, i, radius, side, cos_cone)) {
+          if (cone_is_empty_cos(positions, neighbours, i, radius, side, cos_cone)) {
             result.on_surface[i] = 1;
             result.normal[i] = side;
             break;

@@ -88,6 +88,13 @@ FreeSurfaceResult detect_free_surface(const std::vector<Vec3>& positions, const 
 FreeSurfaceResult detect_free_surface(const ParticleSet& particles, const NeighbourList& neighbours,
                                       const FreeSurfaceParameters& params = {});
 
+/// Pass 2 on its own: true when no neighbour of owned particle i (neighbours as above)
+/// within `radius` lies in the cone of half-angle `cone_half_angle_degrees` around the
+/// unit `axis` with apex x_i. Callers re-test a candidate along another direction with it
+/// (the part of the normal along a wall, at a contact line).
+bool cone_is_empty(const std::vector<Vec3>& positions, const NeighbourList& neighbours, int i, double radius,
+                   const Vec3& axis, double cone_half_angle_degrees);
+
 /// Sets ParticleFlag::kFreeSurface on the owned particles flagged in `result` and clears it
 /// on the others; other bits are left alone. flags.size() must be >= result.on_surface.size().
 void mark_free_surface(const FreeSurfaceResult& result, std::vector<std::int64_t>& flags);

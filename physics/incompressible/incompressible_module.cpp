@@ -42,9 +42,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_real(s, "cone_half_angle", d.cone_half_angle_degrees, "degree",
            "A candidate is on the surface if no neighbour lies in this cone around its outward normal", 1.0,
            89.0);
-  add_real(s, "contact_line_fraction", 0.5, "",
-           "A wall particle detected at the surface gets a free-surface (Dirichlet) row when the part of its "
-           "normal that does not point into a wall is at least this long (a contact line)",
+  add_real(s, "contact_line_fraction", 0.2, "",
+           "A surface candidate near a wall keeps its free-surface (Dirichlet) row only if the part of its "
+           "normal that does not point into the walls is at least this long and the cone along that part "
+           "is empty too (a contact line)",
            0.0, 1.0);
   return v;
 }
@@ -57,8 +58,8 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       steady_speed_(p.get<double>("steady_speed")),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       fields_(FlowFields::add_to(sim.particles())),
-      laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
       remove_net_force_(p.get<bool>("remove_net_pressure_force") && !sim.parameters().sublist("modules").isSublist("walls")),
+      laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
       prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"), remove_net_force_),
       pressure_(p.get<std::string>("pressure_solver")) {
   const auto& s = p.sublist("free_surface");
@@ -88,11 +89,17 @@ void IncompressibleModule::classify(Simulation& sim) {
   long long count = 0;
   for (int p = 0; p < n; ++p) {
     bool free = surface.on_surface[p];
-    if (free && (flags[p] & kWallContact)) {
-      // Next to a wall the empty side may be the wall itself; only a normal with a part
-      // along the walls (a contact line) makes it a free-surface particle.
-      const Vec3 rest = walls_->free_part(ps.position()[p], ps.spacing()[p], surface.normal[p]);
-      free = rest.norm() >= contact_line_fraction_;
+    if (free && walls_) {
+      // Near a wall the empty side of the support may be the wall itself: only what the
+      // normal keeps once the parts into the walls within the detection radius are removed
+      // (a contact line keeps its part along the wall) makes a free-surface particle.
+      // What is left must itself face the gas: an empty cone along it (a wall particle
+      // under the surface has fluid along every direction tangent to the wall).
+      const double reach = surface_params_.support_factor * ps.spacing()[p];
+      const Vec3 rest = walls_->free_part(ps.position()[p], reach, surface.normal[p]);
+      free = rest.norm() >= contact_line_fraction_ &&
+             cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach, rest.normalized(),
+                           surface_params_.cone_half_angle_degrees);
     }
     dirichlet_[p] = free;
     if (free) {

@@ -21,9 +21,7 @@ void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3
     v = Vec3::Zero();
     return;
   }
-  const Vec3& n = ps.vector(walls->wall_normal_field())[p];
-  const double into = v.dot(n);
-  if (into < 0) v -= into * n;
+  v = walls->remove_inflow(ps.position()[p], ps.spacing()[p], v);  // every face of an edge or corner
 }
 }  // namespace
 
@@ -56,11 +54,7 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     }
     V[I] -= dt / rho * load[I] / lumped[I];
     // What the projection leaves of a flow into the wall is removed (both conditions).
-    if (walls && (ps.flags()[I] & kWallContact)) {
-      const Vec3& nw = ps.vector(walls->wall_normal_field())[I];
-      const double into = V[I].dot(nw);
-      if (into < 0) V[I] -= into * nw;
-    }
+    if (walls && (ps.flags()[I] & kWallContact)) V[I] = walls->remove_inflow(ps.position()[I], ps.spacing()[I], V[I]);
   }
   disc.update_ghosts(ps, {f.velocity_coefficient.index});
 }

@@ -11,7 +11,7 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
   using namespace params;
   Teuchos::ParameterList v;
   declare_wall_parameters(add_named_sections(v, "surfaces", "The walls, one user-named section each"));
-  add_real(v, "contact_distance", 0.51, "spacing",
+  add_real(v, "contact_distance", 0.75, "spacing",
            "A particle nearer a wall than this many spacings is a wall particle (Neumann pressure row, "
            "velocity condition)",
            0.0, 2.0);
@@ -72,21 +72,16 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
   return moved;
 }
 
-Vec3 WallsModule::free_part(const Vec3& x, double h, Vec3 n) const {
-  const double reach = contact_distance_ * h;
-  for (std::size_t i = 0; i < walls_.size(); ++i) {
-    // A box answers with its nearest face only; probing again from points stepped inward
-    // along the faces found so far finds the other faces of an edge or a corner.
-    Vec3 probe = x;
-    for (int face = 0; face < 3; ++face) {
-      const WallPointQuery q = walls_.wall(i).query(probe);
-      const double distance = (x - q.closest_point).dot(q.normal);
-      if (distance >= reach) break;
-      const double into = n.dot(q.normal);  // < 0: n points into this face
-      if (into < 0) n -= into * q.normal;
-      probe += 2.0 * reach * q.normal;
+Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {
+  std::vector<Vec3> faces;
+  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, reach, faces);
+  // Removing one face's inward part can create one into another face meeting it at an
+  // acute angle; a second pass settles that (axis-aligned faces need one).
+  for (int pass = 0; pass < 2; ++pass)
+    for (const Vec3& f : faces) {
+      const double into = n.dot(f);  // < 0: n points into this face
+      if (into < 0) n -= into * f;
     }
-  }
   return n;
 }
 

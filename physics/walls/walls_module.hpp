@@ -13,9 +13,12 @@
 //    at least min_distance from every wall (no particle ever crosses a wall).
 //
 // A particle is a wall particle when its distance to the nearest wall is below
-// contact_distance times its spacing. The default 0.51 takes the first layer of a cloud
+// contact_distance times its spacing. The default 0.75 takes the first layer of a cloud
 // whose particles sit on cell centres (distance h/2) as well as particles placed on the
-// wall itself (node placement, distance 0), as when nodes come from a solid mesh.
+// wall itself (node placement, distance 0), as when nodes come from a solid mesh, with
+// room for a displacement of a quarter spacing either way (jitter, flow), and never the
+// second layer of a node cloud (distance h). With 0.51 a jittered cell-centred first
+// layer lost particles to the interior, and the pressure then had no wall row there.
 #include <Teuchos_ParameterList.hpp>
 
 #include <vector>
@@ -47,10 +50,13 @@ class WallsModule : public Module {
   int keep_out(ParticleSet& particles, const std::vector<VectorFieldId>& velocities) const;
 
   /// What is left of an outward surface normal n at x once the parts pointing into the
-  /// walls within contact distance (h the spacing) are removed: a particle in a corner
-  /// whose "empty side" is only the walls gets almost nothing back, a particle at a
-  /// contact line keeps the direction along the wall towards the gas.
-  Vec3 free_part(const Vec3& x, double h, Vec3 n) const;
+  /// wall faces nearer than `reach` are removed (all faces of an edge or corner): a
+  /// particle whose "empty side" is only the walls gets almost nothing back, a particle at
+  /// a contact line keeps the direction along the wall towards the gas.
+  Vec3 free_part(const Vec3& x, double reach, Vec3 n) const;
+  /// The same for a velocity v of a wall particle: the components into the faces within
+  /// contact distance (h the spacing) are removed.
+  Vec3 remove_inflow(const Vec3& x, double h, const Vec3& v) const { return free_part(x, contact_distance_ * h, v); }
 
   VectorFieldId wall_normal_field() const { return wall_normal_; }
   IntegerFieldId wall_index_field() const { return wall_index_; }
