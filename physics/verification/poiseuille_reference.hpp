@@ -16,6 +16,7 @@
 //   cross_velocity_l2           ||(v, w)|| / ||u||: the velocity across the flow
 //   bulk_velocity               the mean streamwise particle velocity, with the exact mean
 //                               over the same particles as its reference
+//   exact_centre_velocity       u(L/2, t), to read the history against
 // At t = 0 the exact profile is zero; the errors are then taken relative to the steady
 // profile's norm instead (the fluid is at rest, so they are 0 for a correct start).
 #include <Teuchos_ParameterList.hpp>
