@@ -38,14 +38,15 @@ Discretization::Discretization(const Teuchos::ParameterList& d, const Teuchos::P
     : comm_(comm),
       kernel_(make_kernel(d.get<std::string>("kernel"))),
       dilation_(vec(d, "dilation")),
-      quadratic_dilation_(vec(d, "quadratic_dilation")),
       basis_(parse_basis(d.get<std::string>("basis"))),
       skin_(d.get<double>("neighbour_skin")),
       sort_interval_(d.get<int>("sort_interval")),
       min_rcond_(d.get<double>("min_reciprocal_condition")),
+      max_growth_(d.get<double>("max_support_growth")),
       periodic_(std::make_unique<PeriodicBox>(vec(domain, "min"), vec(domain, "max"), periodic_axes(domain))),
       partition_(std::make_unique<Partition>()),
-      halo_(std::make_unique<Halo>()) {
+      halo_(std::make_unique<Halo>()),
+      quadratic_dilation_(vec(d, "quadratic_dilation")) {
   const bool given = quadratic_dilation_.minCoeff() > 0;
   if (!given && quadratic_dilation_.maxCoeff() > 0)
     throw InputError("discretization.quadratic_dilation: give all three components (> 0) or none (0)");
@@ -154,9 +155,10 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const int n = ps.num_owned();
   const std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + n);
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
-  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_});
+  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_, max_growth_});
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
   mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids);
+  grown_supports_ += mls.grown_points();
   return table;
 }
 

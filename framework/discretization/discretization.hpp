@@ -43,6 +43,11 @@ class Discretization {
   /// with a radius of its own). The shape-function tables keep their own supports.
   void require_search_radius(double factor) { min_search_factor_ = std::max(min_search_factor_, factor); }
   double min_reciprocal_condition() const { return min_rcond_; }
+  double max_support_growth() const { return max_growth_; }
+  /// Table rows (over all tables computed so far on this rank) whose support had to grow
+  /// because the neighbourhood was degenerate (discretization.max_support_growth).
+  long grown_supports() const { return grown_supports_; }
+  void count_grown_supports(int n) { grown_supports_ += n; }
   /// Distributes freshly created (or restarted) particles and builds everything. Collective.
   void initialise(ParticleSet& particles);
   /// Brings the discretization up to date after the particles moved. Collective.
@@ -95,6 +100,8 @@ class Discretization {
   double skin_;
   int sort_interval_;
   double min_rcond_;
+  double max_growth_;
+  long grown_supports_ = 0;
   std::unique_ptr<PeriodicBox> periodic_;
   std::unique_ptr<Partition> partition_;
   std::unique_ptr<Halo> halo_;

@@ -47,6 +47,11 @@ Teuchos::ParameterList framework_valid_parameters() {
            "Extra search radius, as a fraction of the support, so neighbour lists and operator graphs "
            "can be reused until a particle has moved half of it", 0.0, 1.0);
   add_integer(d, "sort_interval", 20, "Re-sort particles by cell every this many neighbour rebuilds (memory locality)", 1);
+  add_real(d, "max_support_growth", 1.44, "",
+           "A particle whose neighbourhood is degenerate (a particle that ran ahead of the others) gets its "
+           "shape functions on supports scaled by 1.2, 1.44, ... up to this factor, within the neighbour "
+           "lists; 1 = report it at once",
+           1.0, 3.0);
   add_real(d, "min_reciprocal_condition", 1e-10, "",
            "Moment matrices with a smaller reciprocal condition number are reported as ill-conditioned", 0.0, 1.0);
 

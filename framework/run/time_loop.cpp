@@ -138,17 +138,28 @@ RunResult TimeLoop::run() {
       sim_.dt_ = dt;
       sim_.solves_this_step_.clear();
 
-      for (Stage stage : kAllStages)
-        for (auto& slot : sim_.modules_) {
-          const auto stages = slot.module->stages();
-          if (std::find(stages.begin(), stages.end(), stage) == stages.end()) continue;
-          const auto s0 = Clock::now();
-          slot.module->run(stage, sim_);
-          slot.seconds += seconds_since(s0);
+      try {
+        for (Stage stage : kAllStages)
+          for (auto& slot : sim_.modules_) {
+            const auto stages = slot.module->stages();
+            if (std::find(stages.begin(), stages.end(), stage) == stages.end()) continue;
+            const auto s0 = Clock::now();
+            slot.module->run(stage, sim_);
+            slot.seconds += seconds_since(s0);
+          }
+        if (sim_.particles_moved_) {
+          sim_.discretization_->update(sim_.particles_);
+          sim_.particles_moved_ = false;
         }
-      if (sim_.particles_moved_) {
-        sim_.discretization_->update(sim_.particles_);
-        sim_.particles_moved_ = false;
+      } catch (const InstabilityError&) {
+        throw;
+      } catch (const InputError&) {
+        throw;
+      } catch (const Error& e) {
+        // A numerical failure inside a step (a singular moment matrix once particles have
+        // scattered, a degenerate row) is the state going bad: stop as for a blow-up, with
+        // the last good state saved.
+        throw InstabilityError("step " + std::to_string(sim_.step_ + 1) + " failed: " + e.what());
       }
 
       sim_.time_ += dt;

@@ -22,6 +22,8 @@ struct MlsInput {
   const std::vector<GlobalId>* eval_ids;
   double min_reciprocal_condition;
   Basis basis;
+  double max_support_growth;
+  int* grown;  ///< counts the points whose support had to grow
 };
 
 [[noreturn]] void throw_degenerate_neighbourhood(const MlsInput& in, int p, int nodes_in_support,
@@ -92,48 +94,65 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
 
   for (int p = 0; p < in.candidates.num_points(); ++p) {
     const Vec3 x = in.eval_points[p];
-    // Pass 1: kernel values and derivatives of the nodes whose support contains x.
     int m = 0;
     Vec3 h = Vec3::Zero();  // scale of the basis per axis: the largest support radius
-    for (int k = in.candidates.begin(p); k < in.candidates.end(p); ++k) {
-      const LocalIndex node = in.candidates.neighbours[k];
-      if (node < 0 || node >= num_nodes) {
-        throw Error("MLS shape functions: candidate node " + std::to_string(node) + " of evaluation point " +
-                    std::to_string(p) + " is not a local particle index (valid: 0.." +
-                    std::to_string(num_nodes - 1) + ")");
+    // A point whose neighbourhood is degenerate (too few nodes, or nodes on a plane) is
+    // retried with every node's support scaled up, in steps of 20%, up to
+    // max_support_growth: a particle that ran ahead of the others (the tip of a surge)
+    // then reaches its neighbours again. The candidates bound what can be reached.
+    for (double scale = 1.0;; scale *= 1.2) {
+      const bool last_try = scale * 1.2 > in.max_support_growth;
+      // Pass 1: kernel values and derivatives of the nodes whose support contains x.
+      m = 0;
+      h = Vec3::Zero();
+      for (int k = in.candidates.begin(p); k < in.candidates.end(p); ++k) {
+        const LocalIndex node = in.candidates.neighbours[k];
+        if (node < 0 || node >= num_nodes) {
+          throw Error("MLS shape functions: candidate node " + std::to_string(node) + " of evaluation point " +
+                      std::to_string(p) + " is not a local particle index (valid: 0.." +
+                      std::to_string(num_nodes - 1) + ")");
+        }
+        const Vec3 r = x - in.node_positions[node];
+        const Vec3 a = scale * in.node_support[node];
+        const KernelDerivatives d =
+            kernel.inside(r, a) ? kernel.template evaluate<Order>(r, a) : KernelDerivatives{};
+        if (!(d.value > 0.0)) {  // outside the support: the entry stays, with zeros
+          out.value[k] = 0.0;
+          if constexpr (Order >= 1) out.gradient[k].setZero();
+          if constexpr (Order >= 2) out.hessian[k].setZero();
+          continue;
+        }
+        s.entry[m] = k;
+        s.offset[m] = -r;
+        s.w[m] = d.value;
+        if constexpr (Order >= 1) s.dw[m] = d.gradient;
+        if constexpr (Order >= 2) s.d2w[m] = d.hessian;
+        h = h.cwiseMax(a);
+        ++m;
       }
-      const Vec3 r = x - in.node_positions[node];
-      const Vec3& a = in.node_support[node];
-      const KernelDerivatives d =
-          kernel.inside(r, a) ? kernel.template evaluate<Order>(r, a) : KernelDerivatives{};
-      if (!(d.value > 0.0)) {  // outside the support: the entry stays, with zeros
-        out.value[k] = 0.0;
-        if constexpr (Order >= 1) out.gradient[k].setZero();
-        if constexpr (Order >= 2) out.hessian[k].setZero();
+      if (m < N) {
+        if (last_try) throw_degenerate_neighbourhood(in, p, m, 0.0);
         continue;
       }
-      s.entry[m] = k;
-      s.offset[m] = -r;
-      s.w[m] = d.value;
-      if constexpr (Order >= 1) s.dw[m] = d.gradient;
-      if constexpr (Order >= 2) s.d2w[m] = d.hessian;
-      h = h.cwiseMax(a);
-      ++m;
-    }
-    if (m < N) throw_degenerate_neighbourhood(in, p, m, 0.0);
 
-    // Pass 2: moment matrix M = sum w p p^T in the basis p((x_J - x) ./ h). Scaling by the
-    // support radii (not by the node offsets) keeps M of order one for any spacing and
-    // anisotropic dilation, while a neighbourhood that is flat relative to the support
-    // still shows as an ill-conditioned M.
-    const Vec3 inv_h = h.cwiseInverse();
-    Matrix moment = Matrix::Zero();
-    for (int j = 0; j < m; ++j) {
-      s.p[j] = Poly::evaluate(s.offset[j].cwiseProduct(inv_h));
-      moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
+      // Pass 2: moment matrix M = sum w p p^T in the basis p((x_J - x) ./ h). Scaling by the
+      // support radii (not by the node offsets) keeps M of order one for any spacing and
+      // anisotropic dilation, while a neighbourhood that is flat relative to the support
+      // still shows as an ill-conditioned M.
+      const Vec3 inv_h = h.cwiseInverse();
+      Matrix moment = Matrix::Zero();
+      for (int j = 0; j < m; ++j) {
+        s.p[j] = Poly::evaluate(s.offset[j].cwiseProduct(inv_h));
+        moment.noalias() += s.w[j] * s.p[j] * s.p[j].transpose();
+      }
+      const double rcond = SmallSpdInverse<N>::invert(moment, inverse);
+      if (rcond >= in.min_reciprocal_condition) {
+        if (scale > 1.0) ++*in.grown;
+        break;
+      }
+      if (last_try) throw_degenerate_neighbourhood(in, p, m, rcond);
     }
-    const double rcond = SmallSpdInverse<N>::invert(moment, inverse);
-    if (!(rcond >= in.min_reciprocal_condition)) throw_degenerate_neighbourhood(in, p, m, rcond);
+    const Vec3 inv_h = h.cwiseInverse();
 
     // g = M^-1 p(0); in the shifted basis p(0) = e_0.
     const BasisVector g = inverse.col(0);
@@ -255,9 +274,12 @@ void MlsShapeFunctions::compute(const std::vector<Vec3>& node_positions, const s
   if (order >= 2) out.hessian.resize(entries);
   else out.hessian.clear();
 
+  int grown = 0;
   const MlsInput in{node_positions, node_support, eval_points, candidates,
-                    eval_ids,       settings_.min_reciprocal_condition, settings_.basis};
+                    eval_ids,       settings_.min_reciprocal_condition, settings_.basis,
+                    settings_.max_support_growth, &grown};
   dispatch_kernel(kernel_, [&](const auto& evaluator) { compute_with_kernel(evaluator, order, in, out); });
+  grown_points_ = grown;
 }
 
 }  // namespace ispg

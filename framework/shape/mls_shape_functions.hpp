@@ -34,6 +34,9 @@ struct ShapeFunctionSettings {
   /// Smallest accepted reciprocal 1-norm condition number of the moment matrix in the
   /// scaled basis, 1 / (|M|_1 |M^-1|_1); below it the point's neighbourhood is degenerate.
   double min_reciprocal_condition = 1e-10;
+  /// A point whose neighbourhood is degenerate is retried with the node supports scaled
+  /// by 1.2, 1.44, ... up to this factor before it is reported (1: never).
+  double max_support_growth = 1.0;
 };
 
 class MlsShapeFunctions {
@@ -43,6 +46,8 @@ class MlsShapeFunctions {
 
   const ShapeFunctionSettings& settings() const { return settings_; }
   const Kernel& kernel() const { return kernel_; }
+  /// Points of the last compute() whose support had to grow (max_support_growth).
+  int grown_points() const { return grown_points_; }
 
   /// node_positions, node_support: every local particle (owned and ghost) that can be a
   /// node; node_support[J] is the support radius per axis of node J.
@@ -58,6 +63,7 @@ class MlsShapeFunctions {
  private:
   const Kernel& kernel_;
   ShapeFunctionSettings settings_;
+  mutable int grown_points_ = 0;
 };
 
 }  // namespace ispg

@@ -25,6 +25,12 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "MCVISC: relaxation factor of the momentum-consistent velocity update (Eq. 31); 0 = least, "
            "1 = most numerical dissipation",
            0.0, 1.0);
+  add_real(v, "velocity_smoothing", 0.0, "",
+           "eps of the momentum-conserving kernel smoothing of the particle velocities in Eq. 30-31 "
+           "(velocity_update.hpp); 0 = none, and then alpha has no effect. Default 0: on the Taylor-Green "
+           "vortex (16 cells, dt 0.005, t = 0.04) eps 0.5 with alpha 0.5 lost 6.5% of the kinetic energy "
+           "against 0.2% gained without, and it did not delay the blow-up",
+           0.0, 1.0);
   add_real(v, "ambient_pressure", 0.0, "pressure", "p_air of Eq. 12: the gas pressure at the free surface");
   add_real(v, "steady_speed", 0.0, "length/time",
            "The flow is at steady state when the largest particle speed is below this (0: never)", 0.0);
@@ -32,6 +38,13 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
               "With no walls in the case: remove the residual net force that the DNI sums of the pressure "
               "gradients (Eq. 20, 28) leave, so a free body keeps its linear momentum to round-off "
               "(velocity_prediction.hpp: remove_net_force)");
+  add_choice(v, "pressure_prediction", "previous", {"previous", "zero"},
+             "p* of Eq. 5: previous = p^n (r = 1, the paper's incremental scheme), zero = 0 (r = 0, "
+             "non-incremental: the pressure is solved afresh every step)");
+  add_boolean(v, "moving_configuration_divergence", true,
+              "Require the velocity to be divergence-free in the configuration the particles move to "
+              "(Eq. 24 with the source div v* - dt tr(grad v* grad v*); pressure_poisson.hpp); false: the "
+              "paper's Eq. 24 in the current configuration");
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -54,14 +67,17 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
     : laplacian_(p.get<std::string>("laplacian") == "shape_hessian" ? LaplacianForm::shape_hessian
                                                                      : LaplacianForm::quadratic_hessian),
       alpha_(p.get<double>("alpha")),
+      smoothing_(p.get<double>("velocity_smoothing")),
       ambient_pressure_(p.get<double>("ambient_pressure")),
       steady_speed_(p.get<double>("steady_speed")),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       fields_(FlowFields::add_to(sim.particles())),
       remove_net_force_(p.get<bool>("remove_net_pressure_force") && !sim.parameters().sublist("modules").isSublist("walls")),
       laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
-      prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"), remove_net_force_),
-      pressure_(p.get<std::string>("pressure_solver")) {
+      prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"), remove_net_force_,
+                  p.get<std::string>("pressure_prediction") == "previous"),
+      pressure_(p.get<std::string>("pressure_solver"), p.get<bool>("moving_configuration_divergence"),
+                p.get<std::string>("pressure_prediction") == "previous") {
   const auto& s = p.sublist("free_surface");
   surface_params_.offset_threshold = s.get<double>("offset_threshold");
   surface_params_.cone_half_angle_degrees = s.get<double>("cone_half_angle");
@@ -136,7 +152,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       std::vector<char> interior(n);
       for (int p = 0; p < n; ++p) interior[p] = !dirichlet_[p] && !(ps.flags()[p] & kWallContact);
       lap_ = &laplacian_table_.build(sim, interior);
-      prediction_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, walls_, alpha_ < 1.0);
+      prediction_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, walls_, alpha_ < 1.0 || smoothing_ > 0);
       break;
     }
     case Stage::Project: {
@@ -151,7 +167,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     }
     case Stage::Move:
-      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, alpha_ < 1.0, walls_);
+      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_, alpha_ < 1.0 || smoothing_ > 0, walls_);
       break;
     default: break;
   }
@@ -189,6 +205,8 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
         "volume-weighted RMS of div v^h after the correction");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
+  m.set("grown_supports", double(sim.comm().sum(static_cast<long long>(sim.discretization().grown_supports()))), "",
+        "shape-function rows computed on a grown support so far (discretization.max_support_growth)");
   if (last_pressure_.pinned) m.set("pressure_pinned", 1.0, "", "no Dirichlet row: phi fixed at one particle");
 }
 

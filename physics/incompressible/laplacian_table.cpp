@@ -29,8 +29,10 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
     rows.offsets.push_back(static_cast<int>(rows.neighbours.size()));
   }
   ShapeFunctionTable quad;
-  MlsShapeFunctions mls(disc.kernel(), ShapeFunctionSettings{Basis::Quadratic, 2, disc.min_reciprocal_condition()});
+  MlsShapeFunctions mls(disc.kernel(), ShapeFunctionSettings{Basis::Quadratic, 2, disc.min_reciprocal_condition(),
+                                                              disc.max_support_growth()});
   mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);
+  disc.count_grown_supports(mls.grown_points());
 
   // Merge: every row takes the wide candidate list; interior rows the quadratic entries,
   // the others the shape table's entries at their nodes (zero elsewhere).

@@ -80,13 +80,36 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   std::vector<double> divergence_star(n), p_interp(n), b(n), phi(n);
   for (int p = 0; p < n; ++p) {
     divergence_star[p] = divergence(shape, p, V);
-    p_interp[p] = interpolate(lap, p, pressure);
+    p_interp[p] = incremental_ ? interpolate(lap, p, pressure) : 0.0;  // p* of Eq. 5
     switch (kind[p]) {
-      case RowKind::interior: b[p] = h[p] * h[p] * rho / dt * divergence_star[p]; break;
+      case RowKind::interior: {
+        double source = divergence_star[p];
+        if (moving_configuration_) {
+          const Mat3 L = gradient(shape, p, V);  // L(i, j) = d v*_i / d x_j
+          source -= dt * (L * L).trace();
+        }
+        b[p] = h[p] * h[p] * rho / dt * source;
+        break;
+      }
       case RowKind::wall: b[p] = h[p] * rho / dt * wall_normal[p].dot(interpolate(shape, p, V)); break;
       case RowKind::dirichlet: b[p] = p_fs[p] - p_interp[p] + mu * divergence_star[p]; break;
       case RowKind::pinned: b[p] = 0.0; break;
     }
+  }
+  if (report.pinned) {
+    // A closed or periodic domain: sum_I V_I div v*(x_I) vanishes in the continuum
+    // (Gauss), not in the discrete sums. Its residual would all land on the pinned
+    // particle (measured on the Taylor-Green vortex: the pressure error peaked there and
+    // grew every step), so the mean source is removed first.
+    double sum = 0, volume = 0;
+    for (int p = 0; p < n; ++p) {
+      if (kind[p] != RowKind::interior) continue;
+      sum += ps.volume()[p] * b[p] / (h[p] * h[p]);
+      volume += ps.volume()[p];
+    }
+    const double mean = sim.comm().sum(sum) / sim.comm().sum(volume);
+    for (int p = 0; p < n; ++p)
+      if (kind[p] == RowKind::interior) b[p] -= h[p] * h[p] * mean;
   }
   auto& phi_field = ps.scalar(f.phi);
   std::copy(phi_field.begin(), phi_field.begin() + n, phi.begin());

@@ -5,6 +5,15 @@
 //   interior:      (dt / rho) lap phi^h(x_I) = div v*^h(x_I)                      (Eq. 24)
 //   free surface:  phi^h(x_I) = p_fs(x_I) - p^h(x_I) + mu div v*^h(x_I)           (Eq. 25)
 //   wall:          n_w(x_I) . grad phi^h(x_I) = (rho / dt) n_w . v*^h(x_I)          (Eq. 26)
+// The divergence that must vanish is that of the configuration the particles move to,
+// x + dt v: with F = I + dt L (L = grad v), div_{n+1} v = tr(L F^-1) = tr L - dt tr(L L)
+// + O(dt^2). The paper's Eq. 24 takes it in the current configuration; without the second
+// term the pressure that holds a vortex together (lap p = -rho tr(L L)) is cancelled at
+// every step and comes back one step late (measured on the Taylor-Green vortex: the first
+// step removed 81-95% of the exact pressure, and the runs blew up). With the module's
+// moving_configuration_divergence (default on) the interior rows use
+//   (dt / rho) lap phi^h = div v*^h - dt tr(L* L*),   L* = grad v*^h.
+//
 // Eq. 26 has a zero right-hand side because the paper's v* already satisfies the wall
 // condition; here v* keeps its normal component (velocity_prediction.hpp says why), and
 // the right-hand side is what v^{n+1} . n_w = 0 and Eq. 7 give (the two agree when
@@ -52,7 +61,8 @@ struct PressureStepReport {
 
 class PressurePoisson {
  public:
-  explicit PressurePoisson(std::string solver_name) : solver_name_(std::move(solver_name)) {}
+  PressurePoisson(std::string solver_name, bool moving_configuration, bool incremental)
+      : solver_name_(std::move(solver_name)), moving_configuration_(moving_configuration), incremental_(incremental) {}
   ~PressurePoisson();
 
   /// Solves for phi (field fields.phi, owned and ghosts) with v* = fields.velocity_coefficient
@@ -64,6 +74,8 @@ class PressurePoisson {
 
  private:
   std::string solver_name_;
+  bool moving_configuration_;
+  bool incremental_;
   std::unique_ptr<DistributedMatrix> matrix_;
   long pattern_version_ = -1;
 };

@@ -119,7 +119,9 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
   std::vector<Vec3> force(ps.num_local(), Vec3::Zero());
   const auto& accel = ps.vector(f.body_acceleration);
   std::vector<Vec3> pressure_force(ps.num_local(), Vec3::Zero());
-  for (int K = 0; K < n; ++K) pressure_force[K] = -gradient(shape, K, ps.pressure()) / rho;
+  // p* of Eq. 5: p^n (r = 1, the paper) or 0 (r = 0, the non-incremental scheme).
+  if (incremental_)
+    for (int K = 0; K < n; ++K) pressure_force[K] = -gradient(shape, K, ps.pressure()) / rho;
   if (remove_net_force_) remove_net_force(sim, pressure_force);
   for (int K = 0; K < n; ++K) force[K] = accel[K] + pressure_force[K];
 

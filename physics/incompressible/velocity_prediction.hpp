@@ -55,10 +55,12 @@ void remove_net_force(const Simulation& sim, std::vector<Vec3>& force);
 
 class VelocityPrediction {
  public:
-  VelocityPrediction(std::string solver_name, std::string projection_solver_name, bool remove_net_force)
+  VelocityPrediction(std::string solver_name, std::string projection_solver_name, bool remove_net_force,
+                     bool incremental)
       : solver_name_(std::move(solver_name)),
         projection_solver_name_(std::move(projection_solver_name)),
-        remove_net_force_(remove_net_force) {}
+        remove_net_force_(remove_net_force),
+        incremental_(incremental) {}
   ~VelocityPrediction();
 
   /// Computes V^n (when `need_projection`) into fields.projected_velocity and V* into
@@ -76,6 +78,7 @@ class VelocityPrediction {
 
   std::string solver_name_, projection_solver_name_;
   bool remove_net_force_;
+  bool incremental_;  ///< p* = p^n (Eq. 5, r = 1) rather than 0
   std::unique_ptr<GalerkinAssembly> mass_;
   std::array<std::unique_ptr<GalerkinAssembly>, 3> system_;  ///< one per component with no-slip rows
   long pattern_version_ = -1;

@@ -6,6 +6,7 @@
 #include "framework/core/error.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/discretization/galerkin_rows.hpp"
+#include "framework/kernels/kernel.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
 #include "physics/incompressible/velocity_prediction.hpp"
@@ -59,8 +60,35 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
   disc.update_ghosts(ps, {f.velocity_coefficient.index});
 }
 
+namespace {
+// S[u]_j = u_j + eps sum_I w_I W(x_j - x_I) (u_I - u_j): the pair weight w_j w_I W is
+// symmetric, so sum_j w_j S[u]_j = sum_j w_j u_j exactly (the differences cancel in
+// pairs), and a uniform field is left alone. W integrates to one, so in the interior eps
+// is the weight of the kernel average (XSPH-like). `u` holds owned and ghost values.
+void smooth(const Simulation& sim, const std::vector<Vec3>& u, double eps, std::vector<Vec3>& out) {
+  const auto& ps = sim.particles();
+  const auto& disc = sim.discretization();
+  const auto& list = disc.neighbours(Basis::Linear);
+  const auto& support = disc.node_support(Basis::Linear);
+  const Kernel& kernel = disc.kernel();
+  const int n = ps.num_owned();
+  out.resize(n);
+  for (int j = 0; j < n; ++j) {
+    Vec3 sum = Vec3::Zero();
+    for (int k = list.begin(j); k < list.end(j); ++k) {
+      const LocalIndex I = list.neighbours[k];
+      if (I == j) continue;
+      const Vec3 a = 0.5 * (support[j] + support[I]);
+      const double W = kernel.value(ps.position()[j] - ps.position()[I], a);
+      if (W > 0) sum += ps.volume()[I] * W * (u[I] - u[j]);
+    }
+    out[j] = u[j] + eps * sum;
+  }
+}
+}  // namespace
+
 double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape, double alpha,
-                      bool have_projection, const WallsModule* walls) {
+                      double smoothing, bool have_projection, const WallsModule* walls) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double dt = sim.dt();
@@ -68,13 +96,28 @@ double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionT
   const auto& Vn = ps.vector(f.projected_velocity);
   auto& v_hat = ps.velocity();
   auto& v_smooth = ps.smoothed_velocity();
+  // u^{n+1} = sum_I Psi_I V_I^{n+1} at the particles, and the increment over u^n.
+  auto& scratch = ps.vector(f.load);
+  std::vector<Vec3> u_new(n), increment(n);
+  for (int j = 0; j < n; ++j) {
+    u_new[j] = interpolate(shape, j, V);
+    increment[j] = have_projection ? Vec3(u_new[j] - interpolate(shape, j, Vn)) : Vec3(Vec3::Zero());
+  }
+  std::vector<Vec3> smoothed_new(u_new), smoothed_increment(increment);
+  if (smoothing > 0) {
+    std::copy(u_new.begin(), u_new.end(), scratch.begin());
+    sim.discretization().update_ghosts(ps, {f.load.index});
+    smooth(sim, scratch, smoothing, smoothed_new);
+    std::copy(increment.begin(), increment.end(), scratch.begin());
+    sim.discretization().update_ghosts(ps, {f.load.index});
+    smooth(sim, scratch, smoothing, smoothed_increment);
+  }
   double vmax = 0;
   for (int j = 0; j < n; ++j) {
-    Vec3 vs = interpolate(shape, j, V);
-    Vec3 increment = have_projection ? Vec3(vs - interpolate(shape, j, Vn)) : Vec3(Vec3::Zero());
+    Vec3 vs = smoothed_new[j];
     wall_condition(ps, walls, j, vs);
     v_smooth[j] = vs;
-    v_hat[j] = (1 - alpha) * (v_hat[j] + increment) + alpha * vs;
+    v_hat[j] = (1 - alpha) * (v_hat[j] + smoothed_increment[j]) + alpha * smoothed_new[j];
     wall_condition(ps, walls, j, v_hat[j]);
     vmax = std::max(vmax, vs.norm());
   }

@@ -6,13 +6,20 @@
 //   M^lump_I (V_I - V*_I) / dt = -1/rho sum_K w_K Psi_I(x_K) grad phi^h(x_K)      (Eq. 29)
 //   M^lump_I = sum_K w_K Psi_I(x_K)     (row sum of Eq. 17)
 //
-//   v^h_j   = sum_I Psi_I(x_j) V_I^{n+1},   x_j += dt v^h_j                      (Eq. 30)
-//   v-hat_j = (1 - alpha) (v-hat_j + sum_I Psi_I(x_j) (V_I^{n+1} - V_I^n)) + alpha v^h_j   (Eq. 31)
+//   u_j     = sum_I Psi_I(x_j) V_I^{n+1}
+//   v^s_j   = S[u]_j,   x_j += dt v^s_j                                            (Eq. 30)
+//   v-hat_j = (1 - alpha) (v-hat_j + S[u - u^n]_j) + alpha v^s_j                  (Eq. 31)
 //
-// alpha (MCVISC) blends the two: 0 keeps the particle velocities and adds the increment
-// only, 1 replaces them by the smoothed field (most dissipative). With V^n from M V^n = P
-// (velocity_prediction.hpp) the total particle momentum after Eq. 31 equals the smoothed
-// momentum sum_j w_j v^h_j for any alpha.
+// The paper's psi_I of Eq. 30-31 is a smoothing function distinct from the Psi_I of the
+// Galerkin system. With direct nodal integration M is square, so M V^n = P makes
+// u^n = v-hat^n exactly: with psi = Psi, Eq. 31 would return u for every alpha and no
+// smoothing would take place (measured: alpha had no effect on the Taylor-Green errors).
+// Here psi is the MLS interpolation followed by a momentum-conserving kernel smoothing S
+// (the module's velocity_smoothing; 0 = none): S[u]_j = u_j + eps sum_I w_I W_jI (u_I - u_j)
+// with symmetric pair weights, so sum_j w_j S[u]_j = sum_j w_j u_j and constants are kept.
+// alpha (MCVISC) then blends: 0 keeps the particle velocities and adds the smoothed
+// increment (least dissipation), 1 replaces them by the smoothed field. The total
+// particle momentum after Eq. 31 equals sum_j w_j u_j for any alpha and smoothing.
 //
 // Walls: a no-slip wall particle neither moves nor keeps a velocity; on a free-slip wall
 // particle the velocity component into the wall is removed.
@@ -32,6 +39,6 @@ void correct_velocity(Simulation& sim, const FlowFields& fields, const ShapeFunc
 /// Eq. 30-31: sets smoothed_velocity, updates velocity (v-hat) and moves the owned particles,
 /// then keeps them out of the walls. Returns the largest |v^h| (global).
 double move_particles(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape, double alpha,
-                      bool have_projection, const WallsModule* walls);
+                      double smoothing, bool have_projection, const WallsModule* walls);
 
 }  // namespace ispg

@@ -75,8 +75,10 @@ MomentumRun run(std::vector<std::string> overrides) {
 }
 
 TEST(IncompressibleMomentum, FreeBallKeepsItsMomentumToRoundOff) {
+  // alpha acts only through the velocity smoothing (velocity_update.hpp), so it is on here.
   for (const char* alpha : {"0", "0.5", "1"}) {
-    const MomentumRun r = run({std::string("modules.incompressible.alpha=") + alpha});
+    const MomentumRun r = run({std::string("modules.incompressible.alpha=") + alpha,
+                               "modules.incompressible.velocity_smoothing=0.5"});
     const double drift = (r.final - r.initial).norm() / (r.mass * r.speed_scale);
     EXPECT_GT(r.max_pressure, 1e-2) << "the test needs real pressure forces";
     EXPECT_LT(drift, 1e-13) << "alpha " << alpha << ": momentum " << r.initial.transpose() << " -> "
