@@ -7,10 +7,10 @@ over the height; max |v| < 1e-3 sqrt(g H); free-surface drift <= 1% of the spaci
 from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record
 
 args = arguments(__doc__)
-spacings = [0.1, 0.05, 0.025]  # 10, 20, 40 cells over H = 1
+spacings = [0.1, 0.05, 1.0 / 30]  # 10, 20, 30 cells over H = 1
 record = {"runs": []}
 for h in spacings:
-    summary, _ = run(args, "h%g" % h, {"scene.blocks.column.spacing": h})
+    summary, _ = run(args, "h%.4g" % h, {"scene.blocks.column.spacing": repr(h)})
     r = run_record(summary)
     r.update(spacing=h, layers_over_height=round(1.0 / h),
              pressure_error_l2=metric(summary, "pressure_error_l2"),

@@ -19,6 +19,7 @@ discretization:
   kernel: cubic_sphere
   dilation: [1.5, 1.5, 1.5]            # linear shape functions (the paper's range 1.4-1.8)
   quadratic_dilation: [2.2, 2.2, 2.2]  # the quadratic Laplacian needs three layers below the surface
+  neighbour_skin: 0.05                 # the column hardly moves: short lists, cheap operators
 time:
   end_time: 10.0             # 10 sqrt(H/g)
   dt: 0.01
