@@ -406,6 +406,27 @@ TEST(MlsDegenerateNeighbourhood, QuadraticBasisNeedsTenNodes) {
   EXPECT_NE(message.find("10 terms of the quadratic basis"), std::string::npos) << message;
 }
 
+TEST(MlsSupportGrowth, DegeneratePointIsRecoveredOnAGrownSupportAndStillReproducesQuadraticFields) {
+  // Dilation 1.2 with the quadratic basis: 7 nodes in the support, too few (see above).
+  // With max_support_growth 1.2 the supports grow to 1.44 spacings (19 nodes, all among the
+  // candidates) and the point gets shape functions that reproduce quadratic fields exactly,
+  // as any MLS table must.
+  const Cloud cloud = make_lattice(1.2, 0.0, 1);
+  const std::vector<Vec3> points{Vec3(0.4, 0.4, 0.4)};
+  const auto kernel = make_kernel("cubic_sphere");
+  EXPECT_NE(error_message(MlsShapeFunctions(*kernel, {Basis::Quadratic, 1, 1e-10, 1.0}), cloud, points), "");
+  EXPECT_NE(error_message(MlsShapeFunctions(*kernel, {Basis::Quadratic, 1, 1e-10, 1.19}), cloud, points), "");
+  MlsShapeFunctions grown(*kernel, {Basis::Quadratic, 2, 1e-10, 1.2});
+  ShapeFunctionTable table;
+  grown.compute(cloud.position, cloud.support, points, box_candidates(cloud, points), table);
+  EXPECT_EQ(grown.grown_points(), 1);
+  std::vector<double> f(cloud.position.size());
+  auto field = [](const Vec3& x) { return 1.0 + 2.0 * x.x() - x.y() + 0.5 * x.z() + x.x() * x.y() - 3.0 * x.z() * x.z(); };
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = field(cloud.position[i]);
+  EXPECT_NEAR(interpolate(table, 0, f), field(points[0]), 1e-10);
+  EXPECT_NEAR(laplacian(table, 0, f), -6.0, 1e-8);
+}
+
 // --- interface checks ---------------------------------------------------------------
 
 TEST(MlsShapeFunctionsInterface, LowerOrdersLeaveDerivativeArraysEmpty) {
