@@ -1,7 +1,9 @@
 #pragma once
 // Module "incompressible": incompressible viscous free-surface flow by the paper's
-// second-order generalized rotational incremental pressure-correction scheme (Sec. 2.2)
-// on the MLS particle discretization (Sec. 3.2-3.5). One step, by stage:
+// "second-order" generalized rotational incremental pressure-correction scheme (Sec. 2.2;
+// q = r = 1, so the velocity step is backward Euler and the scheme is first order in time:
+// measured on start-up Poiseuille flow, the error halves with dt) on the MLS particle
+// discretization (Sec. 3.2-3.5). One step, by stage:
 //
 //   BeginStep  wall particles (module walls, if listed), free-surface particles
 //              (free_surface_detection.hpp), body forces and p_fs reset

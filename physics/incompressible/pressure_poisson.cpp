@@ -96,11 +96,13 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
       case RowKind::pinned: b[p] = 0.0; break;
     }
   }
-  if (report.pinned) {
-    // A closed or periodic domain: sum_I V_I div v*(x_I) vanishes in the continuum
+  if (report.pinned && report.wall_rows == 0) {
+    // A periodic domain without walls: sum_I V_I div v*(x_I) vanishes in the continuum
     // (Gauss), not in the discrete sums. Its residual would all land on the pinned
     // particle (measured on the Taylor-Green vortex: the pressure error peaked there and
-    // grew every step), so the mean source is removed first.
+    // grew every step), so the mean source is removed first. With walls the balance
+    // includes the wall rows' fluxes, whose areas the rows do not carry, so nothing is
+    // removed (removing the interior mean raised the divergence of the channel flow 8x).
     double sum = 0, volume = 0;
     for (int p = 0; p < n; ++p) {
       if (kind[p] != RowKind::interior) continue;
