@@ -16,13 +16,10 @@ VelocityPrediction::~VelocityPrediction() = default;
 void VelocityPrediction::ensure_pattern(Simulation& sim, const ShapeFunctionTable& shape,
                                         const ShapeFunctionTable& lap) {
   auto& disc = sim.discretization();
-  if (system_[0] && pattern_version_ == disc.pattern_version()) return;
+  if (system_ && pattern_version_ == disc.pattern_version()) return;
   const MPI_Comm comm = sim.comm().raw();
   mass_ = std::make_unique<GalerkinAssembly>(comm, sim.particles(), shape, shape);
-  // The per-component matrices of no-slip rows are made when a case has such rows.
-  system_[0] = std::make_unique<GalerkinAssembly>(comm, sim.particles(), shape, lap);
-  system_[1].reset();
-  system_[2].reset();
+  system_ = std::make_unique<GalerkinAssembly>(comm, sim.particles(), shape, lap);
   pattern_version_ = disc.pattern_version();
 }
 
@@ -101,19 +98,20 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
   bool any_no_slip = false;
   for (int I = 0; I < ps.num_local() && !any_no_slip; ++I) any_no_slip = no_slip(I);
   any_no_slip = sim.comm().max(any_no_slip ? 1 : 0) > 0;
-  const int matrices = any_no_slip ? 3 : 1;
-  for (int c = 0; c < matrices; ++c) {
-    if (!system_[c]) system_[c] = std::make_unique<GalerkinAssembly>(sim.comm().raw(), ps, shape, lap);
+  // One matrix: with no-slip rows it is refilled for each component just before its solve
+  // (the three differ only in the replaced rows; one graph saves two pattern builds, which
+  // cost more than the refills).
+  auto fill_system = [&](int c) {
     RowOverride dirichlet;
     if (any_no_slip) {
       dirichlet.replaces = [&, c](int I) { return tangential_dirichlet(I, c); };
       dirichlet.coefficient = [&](int, int k) { return shape.value[k]; };
     }
-    system_[c]->fill(
+    system_->fill(
         ps, shape, lap,
         [&](int K, int a, int b) { return w[K] * shape.value[a] * (trial_value(b) / dt - nu * lap_trace[b]); },
         dirichlet);
-  }
+  };
 
   // Loads (Eq. 18, 20, 21): P from v-hat, the forces from grad p^h and the body forces.
   std::vector<Vec3> force(ps.num_local(), Vec3::Zero());
@@ -141,10 +139,14 @@ void VelocityPrediction::run(Simulation& sim, const FlowFields& f, const ShapeFu
     for (int c = 0; c < 3 && any_no_slip; ++c)
       if (tangential_dirichlet(p, c)) rhs[p][c] = 0.0;  // a resting wall
   for (int p = 0; p < n; ++p) V[p] = need_projection ? Vn[p] : ps.velocity()[p];
-  if (matrices == 1) {
-    solve_components(sim, solver_name_, system_[0]->matrix(), rhs, V, false);
+  if (!any_no_slip) {
+    fill_system(0);
+    solve_components(sim, solver_name_, system_->matrix(), rhs, V, false);
   } else {
-    for (int c = 0; c < 3; ++c) solve_component(sim, solver_name_, system_[c]->matrix(), rhs, V, c, false);
+    for (int c = 0; c < 3; ++c) {
+      fill_system(c);
+      solve_component(sim, solver_name_, system_->matrix(), rhs, V, c, false);
+    }
   }
   disc.update_ghosts(ps, {f.velocity_coefficient.index, f.projected_velocity.index});
 }

@@ -80,7 +80,7 @@ class VelocityPrediction {
   bool remove_net_force_;
   bool incremental_;  ///< p* = p^n (Eq. 5, r = 1) rather than 0
   std::unique_ptr<GalerkinAssembly> mass_;
-  std::array<std::unique_ptr<GalerkinAssembly>, 3> system_;  ///< one per component with no-slip rows
+  std::unique_ptr<GalerkinAssembly> system_;
   long pattern_version_ = -1;
 };
 
