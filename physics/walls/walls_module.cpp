@@ -1,5 +1,8 @@
 #include "physics/walls/walls_module.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "framework/core/error.hpp"
 #include "framework/params/declare.hpp"
 #include "framework/run/simulation.hpp"
@@ -69,6 +72,10 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
     }
   }
   last_pushed_ += moved;
+  // The check that nothing crossed: the smallest signed distance of any particle to any
+  // wall after the push-back, in spacings (>= min_distance - round-off when all is well).
+  for (int p = 0; p < ps.num_owned(); ++p)
+    min_distance_seen_ = std::min(min_distance_seen_, walls_.nearest(ps.position()[p]).signed_distance / ps.spacing()[p]);
   return moved;
 }
 
@@ -94,6 +101,8 @@ WallBoundaryCondition WallsModule::boundary_of(const ParticleSet& ps, int p) con
 void WallsModule::add_metrics(const Simulation& sim, Metrics& m) const {
   m.set("wall_pushbacks", double(sim.comm().sum(static_cast<double>(last_pushed_))), "",
         "particles put back on the fluid side of a wall since the start (this rank count)");
+  m.set("min_wall_distance", sim.comm().min(min_distance_seen_), "spacing",
+        "smallest signed distance of a particle to a wall after any step so far (< 0: a particle crossed)");
 }
 
 }  // namespace ispg

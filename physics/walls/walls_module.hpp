@@ -21,6 +21,7 @@
 // layer lost particles to the interior, and the pressure then had no wall row there.
 #include <Teuchos_ParameterList.hpp>
 
+#include <limits>
 #include <vector>
 
 #include "framework/modules/module.hpp"
@@ -70,6 +71,7 @@ class WallsModule : public Module {
   VectorFieldId wall_normal_;
   IntegerFieldId wall_index_;
   mutable long last_pushed_ = 0;
+  mutable double min_distance_seen_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace ispg

@@ -15,7 +15,10 @@ for h in spacings:
     r.update(spacing=h, layers_over_height=round(1.0 / h),
              pressure_error_l2=metric(summary, "pressure_error_l2"),
              speed_ratio_max=metric(summary, "speed_ratio_max"),
-             surface_drift_max=metric(summary, "surface_drift_max"))
+             surface_drift_max=metric(summary, "surface_drift_max"),
+             surface_particles=metric(summary, "surface_particles"),
+             top_layer_particles=(round(0.5 / h) + 1) * (round(0.2 / h) + 1),
+             min_wall_distance=metric(summary, "min_wall_distance"))
     record["runs"].append(r)
 record["pressure_orders"] = observed_orders(spacings, [r["pressure_error_l2"] for r in record["runs"]])
 
@@ -27,4 +30,8 @@ for r in record["runs"]:
     checks.at_most("max |v| / sqrt(gH) " + tag, r["speed_ratio_max"], 1e-3)
     checks.at_most("free-surface drift / spacing " + tag, r["surface_drift_max"], 0.01)
     checks.at_most("particle volume drift " + tag, abs(r["volume_drift"]), 1e-3)
+    # The free-surface particles are exactly the top node layer (corners and edges included).
+    checks.at_most("free-surface particles - top layer " + tag,
+                   abs(r["surface_particles"] - r["top_layer_particles"]), 0)
+    checks.at_least("min distance to a wall / spacing (no crossing) " + tag, r["min_wall_distance"], -1e-9)
 finish(args, "hydrostatic", record, checks)

@@ -41,6 +41,7 @@ for n in gaps:
              velocity_error_l2=metric(summary, "velocity_error_l2"),
              smoothed_velocity_error_l2=metric(summary, "smoothed_velocity_error_l2"),
              cross_velocity_l2=metric(summary, "cross_velocity_l2"),
+             min_wall_distance=metric(summary, "min_wall_distance"),
              bulk_velocity=bulk["value"], bulk_velocity_exact=bulk["reference"])
     record["runs"].append(r)
 spacings = [1.0 / n for n in gaps]
@@ -55,4 +56,5 @@ for i, order in enumerate(record["velocity_orders"]):
     checks.at_least("observed order, %d -> %d gaps" % (gaps[i], gaps[i + 1]), order, 1.5)
 for r in record["runs"]:
     checks.at_most("particle volume drift (%d gaps)" % r["gaps"], abs(r["volume_drift"]), 1e-3)
+    checks.at_least("min distance to a wall / spacing, no crossing (%d gaps)" % r["gaps"], r["min_wall_distance"], -1e-9)
 finish(args, "poiseuille", record, checks)
