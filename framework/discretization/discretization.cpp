@@ -43,6 +43,7 @@ Discretization::Discretization(const Teuchos::ParameterList& d, const Teuchos::P
       sort_interval_(d.get<int>("sort_interval")),
       min_rcond_(d.get<double>("min_reciprocal_condition")),
       max_growth_(d.get<double>("max_support_growth")),
+      shepard_fallback_(d.get<bool>("shepard_fallback")),
       periodic_(std::make_unique<PeriodicBox>(vec(domain, "min"), vec(domain, "max"), periodic_axes(domain))),
       partition_(std::make_unique<Partition>()),
       halo_(std::make_unique<Halo>()),
@@ -155,10 +156,11 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const int n = ps.num_owned();
   const std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + n);
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
-  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_, max_growth_});
+  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_, max_growth_, shepard_fallback_});
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
   mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids);
   grown_supports_ += mls.grown_points();
+  shepard_rows_ += mls.shepard_points();
   return table;
 }
 

@@ -47,6 +47,10 @@ class Discretization {
   /// Table rows (over all tables computed so far on this rank) whose support had to grow
   /// because the neighbourhood was degenerate (discretization.max_support_growth).
   long grown_supports() const { return grown_supports_; }
+  /// Shape-function rows computed so far as Shepard functions because the neighbourhood
+  /// stayed degenerate on the largest support (discretization.shepard_fallback).
+  long shepard_rows() const { return shepard_rows_; }
+  bool shepard_fallback() const { return shepard_fallback_; }
   void count_grown_supports(int n) { grown_supports_ += n; }
   /// Distributes freshly created (or restarted) particles and builds everything. Collective.
   void initialise(ParticleSet& particles);
@@ -101,7 +105,9 @@ class Discretization {
   int sort_interval_;
   double min_rcond_;
   double max_growth_;
+  bool shepard_fallback_;
   long grown_supports_ = 0;
+  long shepard_rows_ = 0;
   std::unique_ptr<PeriodicBox> periodic_;
   std::unique_ptr<Partition> partition_;
   std::unique_ptr<Halo> halo_;

@@ -52,6 +52,10 @@ Teuchos::ParameterList framework_valid_parameters() {
            "shape functions on supports scaled by 1.2, 1.44, ... up to this factor, within the neighbour "
            "lists; 1 = report it at once",
            1.0, 3.0);
+  add_boolean(d, "shepard_fallback", false,
+              "A particle whose neighbourhood is still degenerate on the largest grown support gets Shepard "
+              "(zeroth-order) shape functions until it rejoins the others, instead of stopping the run "
+              "(counted in the metric shepard_rows); false = stop the run as unstable");
   add_real(d, "min_reciprocal_condition", 1e-10, "",
            "Moment matrices with a smaller reciprocal condition number are reported as ill-conditioned", 0.0, 1.0);
 

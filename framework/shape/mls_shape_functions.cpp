@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "framework/core/error.hpp"
 #include "framework/kernels/kernel_dispatch.hpp"
@@ -24,6 +25,8 @@ struct MlsInput {
   Basis basis;
   double max_support_growth;
   int* grown;  ///< counts the points whose support had to grow
+  bool shepard_fallback;
+  std::vector<int>* shepard;  ///< the points given Shepard shape functions
 };
 
 [[noreturn]] void throw_degenerate_neighbourhood(const MlsInput& in, int p, int nodes_in_support,
@@ -95,6 +98,7 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
   for (int p = 0; p < in.candidates.num_points(); ++p) {
     const Vec3 x = in.eval_points[p];
     int m = 0;
+    bool shepard = false;
     Vec3 h = Vec3::Zero();  // scale of the basis per axis: the largest support radius
     // A point whose neighbourhood is degenerate (too few nodes, or nodes on a plane) is
     // retried with every node's support scaled up, in steps of 20%, up to
@@ -131,7 +135,11 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
         ++m;
       }
       if (m < N) {
-        if (last_try) throw_degenerate_neighbourhood(in, p, m, 0.0);
+        if (last_try && (!in.shepard_fallback || m == 0)) throw_degenerate_neighbourhood(in, p, m, 0.0);
+        if (last_try) {
+          shepard = true;
+          break;
+        }
         continue;
       }
 
@@ -150,7 +158,37 @@ void compute_rows(const KernelEvaluator& kernel, const MlsInput& in, ShapeFuncti
         if (scale > 1.0) ++*in.grown;
         break;
       }
-      if (last_try) throw_degenerate_neighbourhood(in, p, m, rcond);
+      if (last_try && !in.shepard_fallback) throw_degenerate_neighbourhood(in, p, m, rcond);
+      if (last_try) {
+        shepard = true;
+        break;
+      }
+    }
+    if (shepard) {
+      // Shepard functions Psi_J = w_J / S, S = sum_J w_J, and their derivatives by the
+      // quotient rule (the kernel derivatives are with respect to the evaluation point).
+      in.shepard->push_back(p);
+      double S = 0;
+      Vec3 dS = Vec3::Zero();
+      Mat3 d2S = Mat3::Zero();
+      for (int j = 0; j < m; ++j) {
+        S += s.w[j];
+        if constexpr (Order >= 1) dS += s.dw[j];
+        if constexpr (Order >= 2) d2S += s.d2w[j];
+      }
+      for (int j = 0; j < m; ++j) {
+        const int k = s.entry[j];
+        const double w = s.w[j];
+        out.value[k] = w / S;
+        if constexpr (Order >= 1) {
+          out.gradient[k] = s.dw[j] / S - w * dS / (S * S);
+          if constexpr (Order >= 2) {
+            out.hessian[k] = s.d2w[j] / S - (s.dw[j] * dS.transpose() + dS * s.dw[j].transpose()) / (S * S) -
+                             w * d2S / (S * S) + 2.0 * w * dS * dS.transpose() / (S * S * S);
+          }
+        }
+      }
+      continue;
     }
     const Vec3 inv_h = h.cwiseInverse();
 
@@ -275,11 +313,13 @@ void MlsShapeFunctions::compute(const std::vector<Vec3>& node_positions, const s
   else out.hessian.clear();
 
   int grown = 0;
+  std::vector<int> shepard;
   const MlsInput in{node_positions, node_support, eval_points, candidates,
                     eval_ids,       settings_.min_reciprocal_condition, settings_.basis,
-                    settings_.max_support_growth, &grown};
+                    settings_.max_support_growth, &grown, settings_.shepard_fallback, &shepard};
   dispatch_kernel(kernel_, [&](const auto& evaluator) { compute_with_kernel(evaluator, order, in, out); });
   grown_points_ = grown;
+  shepard_points_ = std::move(shepard);
 }
 
 }  // namespace ispg

@@ -37,6 +37,11 @@ struct ShapeFunctionSettings {
   /// A point whose neighbourhood is degenerate is retried with the node supports scaled
   /// by 1.2, 1.44, ... up to this factor before it is reported (1: never).
   double max_support_growth = 1.0;
+  /// A point still degenerate on the largest support gets Shepard (zeroth-order MLS)
+  /// shape functions w_J / sum w instead of an error: they need one node, reproduce
+  /// constants only, and keep an isolated particle (the tip of a surge, a drop) in the
+  /// discretization until it rejoins the others.
+  bool shepard_fallback = false;
 };
 
 class MlsShapeFunctions {
@@ -48,6 +53,10 @@ class MlsShapeFunctions {
   const Kernel& kernel() const { return kernel_; }
   /// Points of the last compute() whose support had to grow (max_support_growth).
   int grown_points() const { return grown_points_; }
+  /// Points of the last compute() that got Shepard shape functions (shepard_fallback).
+  int shepard_points() const { return static_cast<int>(shepard_points_.size()); }
+  /// Their evaluation-point indices, ascending.
+  const std::vector<int>& shepard_point_list() const { return shepard_points_; }
 
   /// node_positions, node_support: every local particle (owned and ghost) that can be a
   /// node; node_support[J] is the support radius per axis of node J.
@@ -63,6 +72,7 @@ class MlsShapeFunctions {
  private:
   const Kernel& kernel_;
   ShapeFunctionSettings settings_;
+  mutable std::vector<int> shepard_points_;
   mutable int grown_points_ = 0;
 };
 

@@ -31,6 +31,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "vortex (16 cells, dt 0.005, t = 0.04) eps 0.5 with alpha 0.5 lost 6.5% of the kinetic energy "
            "against 0.2% gained without, and it did not delay the blow-up",
            0.0, 1.0);
+  add_real(v, "shifting", 0.0, "",
+           "A of the particle shift -A h |v| dt grad C towards a uniform spacing, tangential at the free "
+           "surface and along walls (velocity_update.hpp: particle_shift; Lind et al. 2012 use 2); 0 = none",
+           0.0, 10.0);
   add_real(v, "ambient_pressure", 0.0, "pressure", "p_air of Eq. 12: the gas pressure at the free surface");
   add_real(v, "steady_speed", 0.0, "length/time",
            "The flow is at steady state when the largest particle speed is below this (0: never)", 0.0);
@@ -68,6 +72,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
                                                                      : LaplacianForm::quadratic_hessian),
       alpha_(p.get<double>("alpha")),
       smoothing_(p.get<double>("velocity_smoothing")),
+      shifting_(p.get<double>("shifting")),
       ambient_pressure_(p.get<double>("ambient_pressure")),
       steady_speed_(p.get<double>("steady_speed")),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
@@ -93,6 +98,19 @@ void IncompressibleModule::initialise(Simulation& sim) {
   if (sim.material().density <= 0) throw InputError("module incompressible needs material.density > 0");
 }
 
+namespace {
+// sum_J (x_J - x_p) over the neighbours within `radius` of owned particle p.
+Vec3 centroid_offset(const std::vector<Vec3>& x, const NeighbourList& list, int p, double radius) {
+  Vec3 sum = Vec3::Zero();
+  for (int k = list.begin(p); k < list.end(p); ++k) {
+    const LocalIndex J = list.neighbours[k];
+    const Vec3 r = x[J] - x[p];
+    if (J != p && r.norm() < radius) sum += r;
+  }
+  return sum;
+}
+}  // namespace
+
 // Wall particles, free-surface particles, and which rows are Dirichlet rows.
 void IncompressibleModule::classify(Simulation& sim) {
   auto& ps = sim.particles();
@@ -105,22 +123,45 @@ void IncompressibleModule::classify(Simulation& sim) {
   long long count = 0;
   for (int p = 0; p < n; ++p) {
     bool free = surface.on_surface[p];
-    if (free && walls_) {
+    Vec3 surface_normal = surface.normal[p];
+    if (walls_ && (flags[p] & kWallContact)) {
       // Near a wall the empty side of the support may be the wall itself: only what the
       // normal keeps once the parts into the walls within the detection radius are removed
       // (a contact line keeps its part along the wall) makes a free-surface particle.
       // What is left must itself face the gas: an empty cone along it (a wall particle
       // under the surface has fluid along every direction tangent to the wall).
       const double reach = surface_params_.support_factor * ps.spacing()[p];
-      const Vec3 rest = walls_->free_part(ps.position()[p], reach, surface.normal[p]);
-      free = rest.norm() >= contact_line_fraction_ &&
-             cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach, rest.normalized(),
-                           surface_params_.cone_half_angle_degrees);
+      const auto contact_line = [&](const Vec3& axis) {
+        const Vec3 rest = walls_->free_part(ps.position()[p], reach, axis);
+        return rest.norm() >= contact_line_fraction_ &&
+               cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach, rest.normalized(),
+                             surface_params_.cone_half_angle_degrees);
+      };
+      free = free && contact_line(surface.normal[p]);
+      if (!free) {
+        // The toe of a surge that ran ahead has few neighbours: those beside it along the
+        // wall (the other slab layers) dominate the weighted offset, which then stays under
+        // the candidate threshold, and the thin-sheet test picks the wall normal, which the
+        // contact-line test removes. Measured on the dam break (10 across a, t = 0.79): the
+        // toe lost its Dirichlet row, took p = 3.4 from its Neumann row and the run blew up.
+        // The plain centroid of the neighbours points away from the fluid behind the toe.
+        const Vec3 outward = -centroid_offset(ps.position(), sim.discretization().neighbours(), p, reach);
+        // A wall particle under the fluid with a gap ahead along the wall has an empty
+        // cone along the wall too, but not the one halfway between it and the wall's
+        // normal (the fluid above and ahead): both must be empty at a toe.
+        if (outward.norm() > 0 && contact_line(outward.normalized())) {
+          const Vec3 along = walls_->free_part(ps.position()[p], reach, outward.normalized()).normalized();
+          const Vec3 up = ps.vector(walls_->wall_normal_field())[p];
+          free = cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach,
+                               (along + up).normalized(), surface_params_.cone_half_angle_degrees);
+          if (free) surface_normal = outward.normalized();
+        }
+      }
     }
     dirichlet_[p] = free;
     if (free) {
       flags[p] |= kFreeSurface;
-      normal[p] = surface.normal[p];
+      normal[p] = surface_normal;
       ++count;
     } else {
       flags[p] &= ~std::int64_t(kFreeSurface);
@@ -167,7 +208,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     }
     case Stage::Move:
-      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_, alpha_ < 1.0 || smoothing_ > 0, walls_);
+      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_, alpha_ < 1.0 || smoothing_ > 0, walls_, shifting_);
       break;
     default: break;
   }
@@ -207,6 +248,8 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
   m.set("grown_supports", double(sim.comm().sum(static_cast<long long>(sim.discretization().grown_supports()))), "",
         "shape-function rows computed on a grown support so far (discretization.max_support_growth)");
+  m.set("shepard_rows", double(sim.comm().sum(static_cast<long long>(sim.discretization().shepard_rows()))), "",
+        "shape-function rows computed as Shepard functions so far (discretization.shepard_fallback)");
   if (last_pressure_.pinned) m.set("pressure_pinned", 1.0, "", "no Dirichlet row: phi fixed at one particle");
 }
 

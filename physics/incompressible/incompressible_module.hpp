@@ -65,6 +65,7 @@ class IncompressibleModule : public Module {
   LaplacianForm laplacian_;
   double alpha_;
   double smoothing_;
+  double shifting_;
   double ambient_pressure_;
   double steady_speed_;
   FreeSurfaceParameters surface_params_;

@@ -29,10 +29,15 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
     rows.offsets.push_back(static_cast<int>(rows.neighbours.size()));
   }
   ShapeFunctionTable quad;
+  // A point whose quadratic neighbourhood stays degenerate (a particle squeezed against
+  // the floor layer, two planes of nodes being a quadric) falls back below to the shape
+  // table's own (linear-basis) Hessian, the paper's Laplacian, rather than to Shepard.
   MlsShapeFunctions mls(disc.kernel(), ShapeFunctionSettings{Basis::Quadratic, 2, disc.min_reciprocal_condition(),
-                                                              disc.max_support_growth()});
+                                                              disc.max_support_growth(), disc.shepard_fallback()});
   mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);
   disc.count_grown_supports(mls.grown_points());
+  const std::vector<int>& degenerate = mls.shepard_point_list();
+  std::size_t next_degenerate = 0;
 
   // Merge: every row takes the wide candidate list; interior rows the quadratic entries,
   // the others the shape table's entries at their nodes (zero elsewhere).
@@ -48,7 +53,12 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
   m.hessian.reserve(total);
   int q = 0;
   for (int p = 0; p < n; ++p) {
-    if (interior[p]) {
+    const bool quadratic = interior[p] && !(next_degenerate < degenerate.size() && degenerate[next_degenerate] == q);
+    if (interior[p] && !quadratic) {
+      ++next_degenerate;
+      ++q;
+    }
+    if (quadratic) {
       for (int k = quad.begin(q); k < quad.end(q); ++k) {
         m.nodes.push_back(quad.nodes[k]);
         m.value.push_back(quad.value[k]);

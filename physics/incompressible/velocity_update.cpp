@@ -15,6 +15,17 @@
 namespace ispg {
 
 namespace {
+// Free slip. A wall particle that is also a free-surface (Dirichlet) particle, a contact
+// line such as the toe of a surge, keeps only its velocity along the walls: its pressure
+// is the ambient one, so nothing in the pressure step holds it against the wall, and the
+// one-sided pressure gradient of its neighbours (higher pressure along the wall behind
+// it) lifts it off once it rises above them, a growing feedback that ejected the dam-break
+// toe at t ~ 0.6. Other wall particles only lose a flow into the wall (they may leave it).
+Vec3 contact_line_or_inflow(const ParticleSet& ps, const WallsModule* walls, int p, const Vec3& v) {
+  if (ps.flags()[p] & kFreeSurface) return walls->tangential_part(ps.position()[p], ps.spacing()[p], v);
+  return walls->remove_inflow(ps.position()[p], ps.spacing()[p], v);  // every face of an edge or corner
+}
+
 // Applies the wall velocity condition to v of owned particle p.
 void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3& v) {
   if (!walls || !(ps.flags()[p] & kWallContact)) return;
@@ -22,7 +33,7 @@ void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3
     v = Vec3::Zero();
     return;
   }
-  v = walls->remove_inflow(ps.position()[p], ps.spacing()[p], v);  // every face of an edge or corner
+  v = contact_line_or_inflow(ps, walls, p, v);
 }
 }  // namespace
 
@@ -55,7 +66,7 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     }
     V[I] -= dt / rho * load[I] / lumped[I];
     // What the projection leaves of a flow into the wall is removed (both conditions).
-    if (walls && (ps.flags()[I] & kWallContact)) V[I] = walls->remove_inflow(ps.position()[I], ps.spacing()[I], V[I]);
+    if (walls && (ps.flags()[I] & kWallContact)) V[I] = contact_line_or_inflow(ps, walls, I, V[I]);
   }
   disc.update_ghosts(ps, {f.velocity_coefficient.index});
 }
@@ -87,8 +98,40 @@ void smooth(const Simulation& sim, const std::vector<Vec3>& u, double eps, std::
 }
 }  // namespace
 
+std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, const WallsModule* walls, double A,
+                                 const std::vector<Vec3>& velocity) {
+  const auto& ps = sim.particles();
+  const auto& disc = sim.discretization();
+  const auto& list = disc.neighbours(Basis::Linear);
+  const auto& support = disc.node_support(Basis::Linear);
+  const Kernel& kernel = disc.kernel();
+  const auto& normal = ps.vector(f.surface_normal);
+  const int n = ps.num_owned();
+  const double dt = sim.dt();
+  std::vector<Vec3> shift(n, Vec3::Zero());
+  for (int j = 0; j < n; ++j) {
+    Vec3 grad_c = Vec3::Zero();
+    for (int k = list.begin(j); k < list.end(j); ++k) {
+      const LocalIndex I = list.neighbours[k];
+      if (I == j) continue;
+      const Vec3 r = ps.position()[j] - ps.position()[I];
+      const Vec3 a = 0.5 * (support[j] + support[I]);
+      if (!kernel.in_support(r, a)) continue;
+      grad_c += ps.volume()[I] * kernel.evaluate(r, a, 1).gradient;
+    }
+    const double h = ps.spacing()[j];
+    Vec3 d = -A * h * velocity[j].norm() * dt * grad_c;
+    if (ps.flags()[j] & kFreeSurface) d -= d.dot(normal[j]) * normal[j];  // the surface stays where it is
+    if (walls && (ps.flags()[j] & kWallContact)) d = walls->tangential_part(ps.position()[j], h, d);
+    const double limit = 0.1 * h;
+    if (d.norm() > limit) d *= limit / d.norm();
+    shift[j] = d;
+  }
+  return shift;
+}
+
 double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape, double alpha,
-                      double smoothing, bool have_projection, const WallsModule* walls) {
+                      double smoothing, bool have_projection, const WallsModule* walls, double shifting) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double dt = sim.dt();
@@ -121,7 +164,9 @@ double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     wall_condition(ps, walls, j, v_hat[j]);
     vmax = std::max(vmax, vs.norm());
   }
-  for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j];
+  const std::vector<Vec3> shift =
+      shifting > 0 ? particle_shift(sim, f, walls, shifting, v_smooth) : std::vector<Vec3>(n, Vec3::Zero());
+  for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j] + shift[j];
   if (walls) walls->keep_out(ps, {VectorFieldId{ps.find_field("velocity")}, VectorFieldId{ps.find_field("smoothed_velocity")}});
   sim.particles_moved();
   return sim.comm().max(vmax);

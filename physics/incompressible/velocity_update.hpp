@@ -23,6 +23,8 @@
 //
 // Walls: a no-slip wall particle neither moves nor keeps a velocity; on a free-slip wall
 // particle the velocity component into the wall is removed.
+#include <vector>
+
 #include "framework/shape/shape_function_table.hpp"
 #include "physics/incompressible/flow_fields.hpp"
 
@@ -38,7 +40,16 @@ void correct_velocity(Simulation& sim, const FlowFields& fields, const ShapeFunc
 
 /// Eq. 30-31: sets smoothed_velocity, updates velocity (v-hat) and moves the owned particles,
 /// then keeps them out of the walls. Returns the largest |v^h| (global).
+/// shifting > 0: each particle is also shifted by -A h |v| dt grad C (particle_shift).
 double move_particles(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape, double alpha,
-                      double smoothing, bool have_projection, const WallsModule* walls);
+                      double smoothing, bool have_projection, const WallsModule* walls, double shifting = 0.0);
+
+/// Fickian particle shift towards a uniform spacing, delta r = -A h |v| dt grad C with the
+/// concentration C = sum_J V_J W(x - x_J) (the idea of Lind et al. 2012, J. Comput. Phys.
+/// 231: 1499-1523; our own implementation): free-surface particles keep only the part
+/// tangent to the surface, wall particles the part along the walls, and a shift is at most
+/// 0.1 h. Returns one shift per owned particle, computed at the current positions.
+std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& fields, const WallsModule* walls,
+                                 double A, const std::vector<Vec3>& velocity);
 
 }  // namespace ispg

@@ -92,6 +92,14 @@ Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {
   return n;
 }
 
+Vec3 WallsModule::tangential_part(const Vec3& x, double h, Vec3 v) const {
+  std::vector<Vec3> faces;
+  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, contact_distance_ * h, faces);
+  for (int pass = 0; pass < 2; ++pass)  // faces meeting at an angle, as in free_part
+    for (const Vec3& f : faces) v -= v.dot(f) * f;
+  return v;
+}
+
 WallBoundaryCondition WallsModule::boundary_of(const ParticleSet& ps, int p) const {
   const auto i = ps.integer(wall_index_)[p];
   if (i < 0) throw Error("WallsModule::boundary_of: particle " + std::to_string(p) + " is not a wall particle");

@@ -58,6 +58,9 @@ class WallsModule : public Module {
   /// The same for a velocity v of a wall particle: the components into the faces within
   /// contact distance (h the spacing) are removed.
   Vec3 remove_inflow(const Vec3& x, double h, const Vec3& v) const { return free_part(x, contact_distance_ * h, v); }
+  /// v without its components normal to every wall face within the contact distance
+  /// (contact_distance * h) of x, towards and away from it: the part along the walls.
+  Vec3 tangential_part(const Vec3& x, double h, Vec3 v) const;
 
   VectorFieldId wall_normal_field() const { return wall_normal_; }
   IntegerFieldId wall_index_field() const { return wall_index_; }

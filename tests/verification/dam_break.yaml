@@ -42,7 +42,14 @@ modules:
       right: {type: plane, point: [6, 0, 0], normal: [-1, 0, 0], boundary: free_slip}
   gravity:
     acceleration: [0, 0, -1]
-  incompressible: {}
+  # Measured (10 across a, the only resolution that reaches T = 3.1 with these): the
+  # non-incremental pressure (p* = 0), momentum-conserving velocity smoothing 0.5 and the
+  # particle shift A = 3 (incompressible_module.cpp). A = 2 or 4, or 16 and 20 across a,
+  # still blow up between T = 1.4 and 2.5: not yet a robust fix.
+  incompressible:
+    pressure_prediction: zero
+    velocity_smoothing: 0.5
+    shifting: 3
   dam_break_reference:
     width: 1.0
     height_ratio: 2.0
