@@ -24,5 +24,5 @@ option(ISPG_RUN_PENDING_VERIFICATION "Enable the verification tests the solver d
 
 ispg_verification(hydrostatic)
 ispg_verification(poiseuille)
-ispg_verification_pending(taylor_green)  # blows up at t ~ 0.06-0.09 (divergence grows)
+ispg_verification(taylor_green)
 ispg_verification_pending(dam_break)     # the surge tip separates; the run stops before T = 3

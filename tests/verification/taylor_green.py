@@ -10,6 +10,19 @@ Space study: spacings L/16, L/24, L/32 at dt = 0.00125. Time study: dt = 0.01, 0
 at L/32. Errors are tabulated at t = 0.02 (a step of every run lands there) and at the end
 time; a run that stops early (blow-up) is recorded with the time it reached.
 
+Time orders. At L/32 the space error (4.2e-3 in velocity at dt 0.00125) is as large as the
+time error, so the ratio of total errors flattens towards 0 as dt shrinks. The time study
+therefore takes the order from successive differences, log((e1 - e2) / (e2 - e3)) / log 2,
+which cancels the part of the error that does not depend on dt (same particles, same
+spacing); the plain ratios are recorded too.
+
+Why the end time is short: the Lagrangian lattice is stretched by exp(k U t) at the
+vortex's saddle points, and once the stretch reaches the dilation (1.5) a particle has no
+neighbour left along the stretching axis in its MLS support. Measured: every run, at any
+spacing and step, loses its moment-matrix conditioning at t = ln(1.5) / (2 pi) = 0.065 and
+then blows up (0.07-0.075). The test stays inside that window; particle rearrangement
+(remeshing or shifting that corrects stretching) is what longer runs need.
+
 Limits. The scheme is backward Euler with the incremental pressure p* = p^n (paper Eq. 6-9,
 q = r = 1): velocity and pressure errors O(dt) in time (Guermond, Minev, Shen 2006), and
 the linear MLS basis with the quadratic Laplacian is at least first order in space. The
@@ -18,6 +31,7 @@ velocity errors fall with observed orders >= 0.8 in space and in time, the press
 with orders >= 0.5, and the particle-volume drift is <= 0.1%.
 """
 import csv
+import math
 import os
 
 from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record
@@ -80,12 +94,25 @@ for n in CELLS:
 for dt in TIME_DTS:
     record["time"].append(one_run(args, "n%d_dt%g" % (TIME_CELLS, dt), TIME_CELLS, dt))
 
+def difference_orders(errors, ratio=2.0):
+    """Orders from successive differences of errors at steps dt, dt/ratio, dt/ratio^2."""
+    d = [errors[i] - errors[i + 1] for i in range(len(errors) - 1)]
+    if len(d) < 2 or d[0] <= 0 or d[1] <= 0:
+        return [float("nan")]
+    return [math.log(d[0] / d[1]) / math.log(ratio)]
+
+
 for study, sizes in (("space", [1.0 / n for n in CELLS]), ("time", TIME_DTS)):
     runs = record[study]
     for when in ("", "_early"):
         for field in ("velocity", "pressure"):
-            record["%s_%s_orders%s" % (study, field, when)] = observed_orders(
-                sizes, [r["%s_error_l2%s" % (field, when)] for r in runs])
+            errors = [r["%s_error_l2%s" % (field, when)] for r in runs]
+            key = "%s_%s_orders%s" % (study, field, when)
+            if study == "time":
+                record[key + "_of_total_error"] = observed_orders(sizes, errors)
+                record[key] = difference_orders(errors)
+            else:
+                record[key] = observed_orders(sizes, errors)
 
 checks = Checks()
 for r in record["space"] + record["time"]:
@@ -95,6 +122,7 @@ for r in record["space"] + record["time"]:
 for study in ("space", "time"):
     for field, least in (("velocity", 0.8), ("pressure", 0.5)):
         for i, order in enumerate(record["%s_%s_orders" % (study, field)]):
-            checks.at_least("%s order of the %s error, runs %d-%d" % (study, field, i + 1, i + 2),
+            runs_text = "runs 1-3, from differences" if study == "time" else "runs %d-%d" % (i + 1, i + 2)
+            checks.at_least("%s order of the %s error, %s" % (study, field, runs_text),
                             order if order == order else -1.0, least)
 finish(args, "taylor_green", record, checks)
