@@ -9,6 +9,7 @@
 #include "framework/kernels/kernel_factory.hpp"
 #include "framework/neighbours/cell_sort.hpp"
 #include "framework/neighbours/neighbour_search.hpp"
+#include "framework/parallel/collective_error.hpp"
 #include "framework/parallel/halo.hpp"
 #include "framework/parallel/migration.hpp"
 #include "framework/parallel/partition.hpp"
@@ -158,7 +159,15 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
   MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_, max_growth_, shepard_fallback_});
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
-  mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids);
+  // A degenerate neighbourhood is found by one rank; every rank takes part in the check so
+  // that none is left waiting in the next collective call (all throw the same message).
+  std::string failure;
+  try {
+    mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids);
+  } catch (const Error& e) {
+    failure = e.what();
+  }
+  throw_if_any_rank(failure, comm_);
   grown_supports_ += mls.grown_points();
   shepard_rows_ += mls.shepard_points();
   return table;

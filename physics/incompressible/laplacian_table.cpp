@@ -2,6 +2,7 @@
 
 #include "framework/core/error.hpp"
 #include "framework/discretization/discretization.hpp"
+#include "framework/parallel/collective_error.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/mls_shape_functions.hpp"
 
@@ -34,7 +35,13 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
   // table's own (linear-basis) Hessian, the paper's Laplacian, rather than to Shepard.
   MlsShapeFunctions mls(disc.kernel(), ShapeFunctionSettings{Basis::Quadratic, 2, disc.min_reciprocal_condition(),
                                                               disc.max_support_growth(), disc.shepard_fallback()});
-  mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);
+  std::string failure;  // collective check: see Discretization::shape_functions
+  try {
+    mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);
+  } catch (const Error& e) {
+    failure = e.what();
+  }
+  throw_if_any_rank(failure, sim.comm());
   disc.count_grown_supports(mls.grown_points());
   const std::vector<int>& degenerate = mls.shepard_point_list();
   std::size_t next_degenerate = 0;
