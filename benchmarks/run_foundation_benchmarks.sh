@@ -4,18 +4,10 @@
 # benchmarks/results/foundation-<commit>.txt. Build first (scripts/bootstrap.sh or ninja).
 #   benchmarks/run_foundation_benchmarks.sh [build_dir=build]
 set -euo pipefail
-root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=${1:-$root/build}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-commit=$(git -C "$root" rev-parse --short=12 HEAD)
-mkdir -p "$root/benchmarks/results"
+source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh" "${1:-}"
 out="$root/benchmarks/results/foundation-$commit.txt"
 {
-  echo "# ISPG foundation benchmarks"
-  echo "commit: $commit$(git -C "$root" diff --quiet HEAD -- framework physics || echo ' (modified)')"
-  echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
-  echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores, $(free -g | awk '/Mem:/ {print $2}') GiB"
-  echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+  print_header "ISPG foundation benchmarks"
   echo
   echo "## bench_neighbour_search"
   "$build/bin/bench_neighbour_search"

@@ -4,12 +4,10 @@
 
 namespace ispg {
 
-namespace {
-void row_columns(const ParticleSet& ps, const ShapeFunctionTable& table, int p, std::vector<GlobalId>& cols) {
-  cols.clear();
-  for (int k = table.begin(p); k < table.end(p); ++k) cols.push_back(ps.global_id()[table.nodes[k]]);
+void table_row_ids(const ParticleSet& ps, const ShapeFunctionTable& table, int p, std::vector<GlobalId>& ids) {
+  ids.clear();
+  for (int k = table.begin(p); k < table.end(p); ++k) ids.push_back(ps.global_id()[table.nodes[k]]);
 }
-}  // namespace
 
 DistributedMatrix make_collocation_matrix(MPI_Comm comm, const ParticleSet& ps, const ShapeFunctionTable& table) {
   const int n = ps.num_owned();
@@ -17,7 +15,7 @@ DistributedMatrix make_collocation_matrix(MPI_Comm comm, const ParticleSet& ps, 
   std::vector<GlobalId> cols;
   matrix.begin_pattern();
   for (int p = 0; p < n; ++p) {
-    row_columns(ps, table, p, cols);
+    table_row_ids(ps, table, p, cols);
     matrix.add_pattern(ps.global_id()[p], cols.data(), static_cast<int>(cols.size()));
   }
   matrix.end_pattern();
@@ -30,7 +28,7 @@ void fill_collocation_matrix(DistributedMatrix& matrix, const ParticleSet& ps, c
   std::vector<double> vals;
   matrix.zero();
   for (int p = 0; p < ps.num_owned(); ++p) {
-    row_columns(ps, table, p, cols);
+    table_row_ids(ps, table, p, cols);
     vals.clear();
     for (int k = table.begin(p); k < table.end(p); ++k) vals.push_back(coefficient(p, k));
     matrix.add(ps.global_id()[p], cols.data(), vals.data(), static_cast<int>(cols.size()));

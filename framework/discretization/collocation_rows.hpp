@@ -12,6 +12,10 @@ namespace ispg {
 
 class ParticleSet;
 
+/// The global ids of the nodes of row p of `table` (into `ids`, replaced): the column ids
+/// of a collocation row, or of a Galerkin quadrature point's trial nodes.
+void table_row_ids(const ParticleSet& particles, const ShapeFunctionTable& table, int p, std::vector<GlobalId>& ids);
+
 /// A DistributedMatrix over the owned particles with the graph of `table` (rows p, columns
 /// the global ids of table.nodes in row p). Duplicate global ids in a row (periodic images
 /// of one particle) are summed.

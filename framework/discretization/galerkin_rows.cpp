@@ -4,15 +4,26 @@
 #include <string>
 
 #include "framework/core/error.hpp"
+#include "framework/discretization/collocation_rows.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/particles/particle_set.hpp"
 
 namespace ispg {
 
 namespace {
-void point_columns(const ParticleSet& ps, const ShapeFunctionTable& table, int K, std::vector<GlobalId>& cols) {
-  cols.clear();
-  for (int k = table.begin(K); k < table.end(K); ++k) cols.push_back(ps.global_id()[table.nodes[k]]);
+// The collocation rows of `override` (rows of the test table), added after the Galerkin sums.
+void add_override_rows(DistributedMatrix& matrix, const ParticleSet& ps, const ShapeFunctionTable& test,
+                       const RowOverride& override) {
+  if (!override.replaces) return;
+  std::vector<LocalIndex> cols;
+  std::vector<double> vals;
+  for (int I = 0; I < ps.num_owned(); ++I) {
+    if (!override.replaces(I)) continue;
+    cols.assign(test.nodes.begin() + test.begin(I), test.nodes.begin() + test.end(I));
+    vals.clear();
+    for (int k = test.begin(I); k < test.end(I); ++k) vals.push_back(override.coefficient(I, k));
+    matrix.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
+  }
 }
 }  // namespace
 
@@ -23,7 +34,7 @@ DistributedMatrix make_galerkin_matrix(MPI_Comm comm, const ParticleSet& ps, con
   std::vector<GlobalId> cols;
   matrix.begin_pattern();
   for (int K = 0; K < n; ++K) {
-    point_columns(ps, trial, K, cols);
+    table_row_ids(ps, trial, K, cols);
     // Every test node of K couples to every trial node of K; K's own row also holds the
     // collocation entries a row override may need (K is among its own nodes).
     for (int a = test.begin(K); a < test.end(K); ++a)
@@ -52,15 +63,7 @@ void fill_galerkin_matrix(DistributedMatrix& matrix, const ParticleSet& ps, cons
       matrix.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
     }
   }
-  if (override.replaces) {
-    for (int I = 0; I < n; ++I) {
-      if (!override.replaces(I)) continue;
-      cols.assign(test.nodes.begin() + test.begin(I), test.nodes.begin() + test.end(I));
-      vals.clear();
-      for (int k = test.begin(I); k < test.end(I); ++k) vals.push_back(override.coefficient(I, k));
-      matrix.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
-    }
-  }
+  add_override_rows(matrix, ps, test, override);
   matrix.end_fill();
 }
 
@@ -91,16 +94,7 @@ void GalerkinAssembly::check_tables(const ShapeFunctionTable& test, const ShapeF
 
 void GalerkinAssembly::add_override_rows(const ParticleSet& ps, const ShapeFunctionTable& test,
                                          const RowOverride& override) {
-  if (!override.replaces) return;
-  std::vector<LocalIndex> cols;
-  std::vector<double> vals;
-  for (int I = 0; I < ps.num_owned(); ++I) {
-    if (!override.replaces(I)) continue;
-    cols.assign(test.nodes.begin() + test.begin(I), test.nodes.begin() + test.end(I));
-    vals.clear();
-    for (int k = test.begin(I); k < test.end(I); ++k) vals.push_back(override.coefficient(I, k));
-    matrix_.add_local(I, cols.data(), vals.data(), static_cast<int>(cols.size()));
-  }
+  ispg::add_override_rows(matrix_, ps, test, override);
 }
 
 std::vector<int> entry_map(const ShapeFunctionTable& narrow, const ShapeFunctionTable& wide) {

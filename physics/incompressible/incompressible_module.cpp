@@ -170,7 +170,15 @@ void IncompressibleModule::classify(Simulation& sim) {
   }
   surface_count_ = sim.comm().sum(count);
   sim.discretization().update_ghosts(ps, {ps.find_field("flags")});
-  if (walls_) walls_->classify(ps);  // ghosts' wall data from their own positions
+  // The halo copied the owners' flags; a ghost's wall bit is its own (a periodic image can
+  // sit elsewhere), and classify() above left it in wall_index.
+  if (walls_) {
+    const auto& wall_index = ps.integer(walls_->wall_index_field());
+    for (int g = ps.num_owned(); g < ps.num_local(); ++g) {
+      if (wall_index[g] >= 0) flags[g] |= kWallContact;
+      else flags[g] &= ~std::int64_t(kWallContact);
+    }
+  }
 }
 
 void IncompressibleModule::run(Stage stage, Simulation& sim) {

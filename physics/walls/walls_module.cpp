@@ -79,11 +79,16 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
   return moved;
 }
 
+void WallsModule::near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const {
+  faces.clear();
+  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, reach, faces);
+}
+
+// Both projections take two passes: removing one face's part can create one into another
+// face meeting it at an acute angle (axis-aligned faces settle in one).
 Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {
   std::vector<Vec3> faces;
-  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, reach, faces);
-  // Removing one face's inward part can create one into another face meeting it at an
-  // acute angle; a second pass settles that (axis-aligned faces need one).
+  near_faces(x, reach, faces);
   for (int pass = 0; pass < 2; ++pass)
     for (const Vec3& f : faces) {
       const double into = n.dot(f);  // < 0: n points into this face
@@ -94,8 +99,8 @@ Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {
 
 Vec3 WallsModule::tangential_part(const Vec3& x, double h, Vec3 v) const {
   std::vector<Vec3> faces;
-  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, contact_distance_ * h, faces);
-  for (int pass = 0; pass < 2; ++pass)  // faces meeting at an angle, as in free_part
+  near_faces(x, contact_distance_ * h, faces);
+  for (int pass = 0; pass < 2; ++pass)
     for (const Vec3& f : faces) v -= v.dot(f) * f;
   return v;
 }

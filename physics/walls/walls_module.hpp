@@ -62,6 +62,9 @@ class WallsModule : public Module {
   /// (contact_distance * h) of x, towards and away from it: the part along the walls.
   Vec3 tangential_part(const Vec3& x, double h, Vec3 v) const;
 
+  /// The fluid-side normals of every wall face nearer than `reach` to x (replaces `faces`).
+  void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
+
   VectorFieldId wall_normal_field() const { return wall_normal_; }
   IntegerFieldId wall_index_field() const { return wall_index_; }
   /// The boundary condition of local particle p's wall; p must be a wall particle.
