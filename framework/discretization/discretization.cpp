@@ -43,6 +43,7 @@ Discretization::Discretization(const Teuchos::ParameterList& d, const Teuchos::P
       skin_(d.get<double>("neighbour_skin")),
       sort_interval_(d.get<int>("sort_interval")),
       min_rcond_(d.get<double>("min_reciprocal_condition")),
+      quadratic_min_rcond_(d.get<double>("quadratic_min_reciprocal_condition")),
       max_growth_(d.get<double>("max_support_growth")),
       shepard_fallback_(d.get<bool>("shepard_fallback")),
       periodic_(std::make_unique<PeriodicBox>(vec(domain, "min"), vec(domain, "max"), periodic_axes(domain))),
@@ -157,7 +158,7 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const int n = ps.num_owned();
   const std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + n);
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
-  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_rcond_, max_growth_, shepard_fallback_});
+  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_reciprocal_condition(basis), max_growth_, shepard_fallback_});
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
   // A degenerate neighbourhood is found by one rank; every rank takes part in the check so
   // that none is left waiting in the next collective call (all throw the same message).

@@ -42,7 +42,10 @@ class Discretization {
   /// initialise(); modules call it from their constructors, e.g. for a free-surface test
   /// with a radius of its own). The shape-function tables keep their own supports.
   void require_search_radius(double factor) { min_search_factor_ = std::max(min_search_factor_, factor); }
-  double min_reciprocal_condition() const { return min_rcond_; }
+  /// Moment matrices of `basis` with a smaller rcond_1 are ill-conditioned (case_schema.cpp says why).
+  double min_reciprocal_condition(Basis basis) const {
+    return basis == Basis::Quadratic ? quadratic_min_rcond_ : min_rcond_;
+  }
   double max_support_growth() const { return max_growth_; }
   /// Table rows (over all tables computed so far on this rank) whose support had to grow
   /// because the neighbourhood was degenerate (discretization.max_support_growth).
@@ -104,6 +107,7 @@ class Discretization {
   double skin_;
   int sort_interval_;
   double min_rcond_;
+  double quadratic_min_rcond_;
   double max_growth_;
   bool shepard_fallback_;
   long grown_supports_ = 0;

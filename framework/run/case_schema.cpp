@@ -56,8 +56,21 @@ Teuchos::ParameterList framework_valid_parameters() {
               "A particle whose neighbourhood is still degenerate on the largest grown support gets Shepard "
               "(zeroth-order) shape functions until it rejoins the others, instead of stopping the run "
               "(counted in the metric shepard_rows); false = stop the run as unstable");
-  add_real(d, "min_reciprocal_condition", 1e-10, "",
-           "Moment matrices with a smaller reciprocal condition number are reported as ill-conditioned", 0.0, 1.0);
+  // Why 1e-2 for the linear basis: on a cubic lattice (cubic spline, sphere support) rcond_1
+  // of the moment matrix is 0.046 inside, 0.021 on a face and 0.019 at a corner at dilation
+  // 1.5 (0.012-0.025 at the corners for dilations 1.3-2.0), so no lattice point grows; an
+  // outer layer that has drifted 0.2 spacings away from the next reads 0.008. At the old
+  // threshold 1e-10 such points kept shape functions with gradients up to 1e10 times their
+  // size: the 11-per-edge cube_to_sphere run blew up at t = 0.21 (the velocity divergence grew
+  // 55-fold in one step); at 1e-3 it lasted to 0.56, at 1e-2 it reached t = 1.5 smoothly.
+  // The quadratic basis is far worse conditioned on the same lattice (3.9e-3 inside at
+  // dilation 2.0), hence its own threshold.
+  add_real(d, "min_reciprocal_condition", 3e-3, "",
+           "Linear-basis moment matrices with a smaller reciprocal condition number are ill-conditioned: the point's "
+           "support grows (max_support_growth), else it is reported",
+           0.0, 1.0);
+  add_real(d, "quadratic_min_reciprocal_condition", 1e-10, "",
+           "The same for quadratic-basis moment matrices (the Laplacian table)", 0.0, 1.0);
 
   auto& t = add_section(v, "time", "Time stepping and when to stop");
   add_real(t, "end_time", 1.0, "time", "Simulated time at which the run stops", 0.0);

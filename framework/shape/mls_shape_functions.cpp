@@ -270,7 +270,7 @@ MlsShapeFunctions::MlsShapeFunctions(const Kernel& kernel, ShapeFunctionSettings
   check_derivative_order(settings_.derivative_order, "MLS shape functions");
   if (!(settings_.min_reciprocal_condition >= 0.0 && settings_.min_reciprocal_condition < 1.0)) {
     throw Error("MLS shape functions: min_reciprocal_condition = " +
-                std::to_string(settings_.min_reciprocal_condition) + " must lie in [0, 1) (default 1e-10)");
+                std::to_string(settings_.min_reciprocal_condition) + " must lie in [0, 1)");
   }
 }
 
