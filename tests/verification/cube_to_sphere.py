@@ -6,8 +6,9 @@ particle-volume drift at most 0.1%. The surface is the level set of the particle
 function (module sphere_shape_reference, whose header says how and why); the test also
 records that spread for a lattice ball of the same volume and spacing (the measure's floor
 on a cut lattice), the kinetic energy at the end and the Laplace pressure of the sphere.
-Two resolutions, 8 and 10 particles per edge (512 and 1000 particles); the limits apply at
-10, the coarse run is for the table.
+Four resolutions, 8, 10, 11 and 12 particles per edge (512 to 1728 particles; 11 is the
+paper's solder cube); the spread limit applies from 10 up, the coarse run is for the table
+(there the lattice ball itself reads 6%).
 """
 import math
 
@@ -18,7 +19,7 @@ EDGE = 1.0
 args = arguments(__doc__)
 record = {"runs": []}
 checks = Checks()
-for n in (8, 10):
+for n in (8, 10, 11, 12):
     h = EDGE / n
     summary, history = run(args, "n%d" % n, {"scene.blocks.cube.spacing": repr(h)})
     r = run_record(summary)
@@ -45,6 +46,6 @@ for n in (8, 10):
     tag = "(%d per edge)" % n
     checks.at_least("simulated time " + tag, r["end_time"], 3.0 - 1e-9)
     checks.at_most("particle volume drift " + tag, abs(r["volume_drift"]), 1e-3)
-    if n == 10:
+    if n >= 10:
         checks.at_most("surface radius spread / R at the end " + tag, r["surface_radius_spread"], 0.02)
 finish(args, "cube_to_sphere", record, checks)

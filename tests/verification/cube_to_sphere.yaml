@@ -13,7 +13,13 @@
 #   weak_stress, shifting 10, colour_support 5, averaging_radius 3    blew up at t = 1.03: by
 #       t = 0.88 the cone test flagged 320 surface particles where 488 started, and 12-48
 #       flags changed every step
-#   the same with free_surface.filled_threshold 0.85 (this file)      t = 3
+#   the same with free_surface.filled_threshold 0.85                  t = 3, 1.75%
+#   the same with discretization.min_reciprocal_condition 1e-2 (this file; the default
+#       3e-3 leaves it at 1.74%): supports grow where a surface layer starts to detach  1.04%
+#   At 11 per edge the last two settings make the difference between a blow-up at t = 0.21
+#   (the default then was 1e-10: the face-centre columns' outer layers drifted off, their
+#   shape functions degenerated and the divergence grew 55-fold in one step), a burst to
+#   speed 0.8 at t = 1.05 (3e-3) and a smooth run (1e-2, spread 1.55% at t = 1.5).
 case:
   name: cube_to_sphere
   description: A liquid cube relaxing to a sphere under surface tension
@@ -34,6 +40,7 @@ discretization:
   kernel: cubic_sphere
   dilation: [1.5, 1.5, 1.5]
   quadratic_dilation: [2.2, 2.2, 2.2]
+  min_reciprocal_condition: 1.0e-2
 time:
   end_time: 3.0
   dt: 0.001
