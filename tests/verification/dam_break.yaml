@@ -28,6 +28,14 @@ discretization:
   kernel: cubic_sphere
   dilation: [1.5, 1.5, 1.5]
   quadratic_dilation: [2.2, 2.2, 2.2]
+  # Supports grow where the linear moment matrix's rcond falls below 1e-2 (a lattice reads
+  # 0.019-0.046), and a point still degenerate on the grown support (a toe one particle
+  # thick) gets Shepard functions instead of stopping the run. Measured with the driver:
+  # the runs reach T = 2.65, 3.02 and 2.48 at 10, 16 and 20 across a (3.1, 1.91 and 1.40 with
+  # the old threshold 1e-10), and the front agrees between resolutions: +17.9%, +18.9% and
+  # +19.4% at T = 1.19 (it was +10.8%, +18.1% and +20.1%: the coarse run was held back).
+  min_reciprocal_condition: 1.0e-2
+  shepard_fallback: true
 time:
   end_time: 2.1920310216782974   # T = t sqrt(2 g / a) = 3.1
   dt: 0.001
