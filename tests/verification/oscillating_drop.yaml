@@ -48,6 +48,15 @@ modules:
   #    physical dissipation and the surface stress 2/5 of it: right for the wrong reasons);
   #  - weak_stress + diffusion_correction + shifting 2: period -0.5%, decay time -34%;
   #  - weak_stress + diffusion_correction + shifting 1 (this file): see the driver's output.
+  # The decay time depends on the shift and on the window more than on the physics (shifting
+  # S, decay time against Lamb fitted to t <= 1.0 / 1.7 / 2.4):
+  #    S = 0     -22% / (blew up at t = 1.33; -0.4% to t = 1.3)
+  #    S = 0.5   -34% / -7.5% / +48%
+  #    S = 0.75  -37% / -25% / +4.1%
+  #    S = 1     -38% / -28% / -13.6%
+  # so the amplitude does not decay exponentially (fast at first, slowly later), and no S is
+  # kept for passing: a 10% check on this measure would pass by chance. Carrying the shifted
+  # particle's velocity and pressure along (v += grad v . dr) left S = 1 at -30% to t = 1.5.
   incompressible:
     viscous_form: weak_stress   # traction-free free surface: the physical dissipation
     shifting: 1
