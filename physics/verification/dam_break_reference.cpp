@@ -26,6 +26,9 @@ Teuchos::ParameterList DamBreakReference::valid_parameters() {
            1e-3);
   add_integer(v, "max_gap", 1,
               "Empty bins (one spacing wide) the walk along a layer bridges; a longer gap detaches what is beyond", 0);
+  add_integer(v, "corner_gap", 3,
+              "Empty bins next to the origin (the wall-floor corner) the walk may step over before the layer's "
+              "first particle", 0);
   add_real(v, "edge_offset", 0.5, "spacing",
            "Distance from the last particle centre to the fluid's edge (0.5: particles on cell centres)", 0.0);
   return v;
@@ -39,6 +42,7 @@ DamBreakReference::DamBreakReference(const Teuchos::ParameterList& p, Simulation
       floor_length_(p.get<double>("floor_length")),
       band_(p.get<double>("band")),
       max_gap_(p.get<int>("max_gap")),
+      corner_gap_(p.get<int>("corner_gap")),
       edge_offset_(p.get<double>("edge_offset")) {}
 
 void DamBreakReference::initialise(Simulation& sim) {
@@ -72,8 +76,11 @@ DamBreakReference::LayerExtent DamBreakReference::connected_extent(const Simulat
   sim.comm().sum_in_place(counts);
 
   // Walk away from the origin; the connected part ends after more than max_gap empty bins.
+  // It starts at the first particle if that lies within corner_gap empty bins of the origin.
+  int first = 0;
+  while (first < bins && first < corner_gap_ && counts[first] == 0) ++first;
   int last = -1, empty = 0;
-  for (int b = 0; b < bins; ++b) {
+  for (int b = first; b < bins; ++b) {
     if (counts[b] > 0) {
       last = b;
       empty = 0;

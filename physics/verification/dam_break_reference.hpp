@@ -15,7 +15,11 @@
 //    x_f is the largest centre x of the floor layer that is CONNECTED to the wall: the floor
 //    is cut into bins one spacing h wide starting at the wall, and walking away from the
 //    wall, more than `max_gap` consecutive empty bins end the front. Droplets thrown ahead
-//    of the surge are therefore not the front. Then x_f = that centre + edge_offset * h:
+//    of the surge are therefore not the front. The walk may start up to `corner_gap` empty
+//    bins from the wall: the corner between wall and floor is now and then left empty for a
+//    step (measured at 16 across a: the front read 0 at T = 2.20 with all 108 floor-layer
+//    particles beyond two empty corner bins, and the height read 0 from tau = 1.66 on while
+//    the column still stood). Then x_f = that centre + edge_offset * h:
 //    a particle stands for a cell of width h, so the fluid ends half a spacing beyond the
 //    last centre (edge_offset 0.5 gives Z = 1 and H = 1 exactly at t = 0 for particles on
 //    cell centres). The resolution of Z and H is therefore about h/2 either way.
@@ -65,6 +69,7 @@ class DamBreakReference : public Module {
   double floor_length_;  ///< how far from the wall the floor layer is searched
   double band_;          ///< layer half-thickness, spacings
   int max_gap_;          ///< empty bins bridged, bins of one spacing
+  int corner_gap_;       ///< empty bins at the origin before the walk starts
   double edge_offset_;   ///< spacings between the last centre and the fluid's edge
   double g_ = 0.0;
 };
