@@ -158,7 +158,7 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   const int n = ps.num_owned();
   const std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + n);
   const std::vector<GlobalId> ids(ps.global_id().begin(), ps.global_id().begin() + n);
-  MlsShapeFunctions mls(*kernel_, ShapeFunctionSettings{basis, order, min_reciprocal_condition(basis), max_growth_, shepard_fallback_});
+  MlsShapeFunctions mls(*kernel_, shape_function_settings(basis, order));
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
   // A degenerate neighbourhood is found by one rank; every rank takes part in the check so
   // that none is left waiting in the next collective call (all throw the same message).

@@ -20,6 +20,7 @@
 #include "framework/neighbours/neighbour_list.hpp"
 #include "framework/parallel/communicator.hpp"
 #include "framework/shape/basis.hpp"
+#include "framework/shape/mls_shape_functions.hpp"
 #include "framework/shape/shape_function_table.hpp"
 
 namespace ispg {
@@ -42,18 +43,19 @@ class Discretization {
   /// initialise(); modules call it from their constructors, e.g. for a free-surface test
   /// with a radius of its own). The shape-function tables keep their own supports.
   void require_search_radius(double factor) { min_search_factor_ = std::max(min_search_factor_, factor); }
-  /// Moment matrices of `basis` with a smaller rcond_1 are ill-conditioned (case_schema.cpp says why).
-  double min_reciprocal_condition(Basis basis) const {
-    return basis == Basis::Quadratic ? quadratic_min_rcond_ : min_rcond_;
+  /// The case's MLS settings for tables of `basis` up to derivative `order`: its
+  /// ill-conditioning threshold (case_schema.cpp says why there are two), support growth
+  /// and Shepard fallback.
+  ShapeFunctionSettings shape_function_settings(Basis basis, int order) const {
+    return ShapeFunctionSettings{basis, order, basis == Basis::Quadratic ? quadratic_min_rcond_ : min_rcond_,
+                                 max_growth_, shepard_fallback_};
   }
-  double max_support_growth() const { return max_growth_; }
   /// Table rows (over all tables computed so far on this rank) whose support had to grow
   /// because the neighbourhood was degenerate (discretization.max_support_growth).
   long grown_supports() const { return grown_supports_; }
   /// Shape-function rows computed so far as Shepard functions because the neighbourhood
   /// stayed degenerate on the largest support (discretization.shepard_fallback).
   long shepard_rows() const { return shepard_rows_; }
-  bool shepard_fallback() const { return shepard_fallback_; }
   void count_grown_supports(int n) { grown_supports_ += n; }
   /// Distributes freshly created (or restarted) particles and builds everything. Collective.
   void initialise(ParticleSet& particles);

@@ -56,15 +56,17 @@ Teuchos::ParameterList framework_valid_parameters() {
               "A particle whose neighbourhood is still degenerate on the largest grown support gets Shepard "
               "(zeroth-order) shape functions until it rejoins the others, instead of stopping the run "
               "(counted in the metric shepard_rows); false = stop the run as unstable");
-  // Why 1e-2 for the linear basis: on a cubic lattice (cubic spline, sphere support) rcond_1
+  // The linear-basis threshold: on a cubic lattice (cubic spline, sphere support) rcond_1
   // of the moment matrix is 0.046 inside, 0.021 on a face and 0.019 at a corner at dilation
   // 1.5 (0.012-0.025 at the corners for dilations 1.3-2.0), so no lattice point grows; an
   // outer layer that has drifted 0.2 spacings away from the next reads 0.008. At the old
-  // threshold 1e-10 such points kept shape functions with gradients up to 1e10 times their
-  // size: the 11-per-edge cube_to_sphere run blew up at t = 0.21 (the velocity divergence grew
-  // 55-fold in one step); at 1e-3 it lasted to 0.56, at 1e-2 it reached t = 1.5 smoothly.
-  // The quadratic basis is far worse conditioned on the same lattice (3.9e-3 inside at
-  // dilation 2.0), hence its own threshold.
+  // threshold 1e-10 such points kept shape functions with huge gradients: the 11-per-edge
+  // cube_to_sphere run blew up at t = 0.21 (the velocity divergence grew 55-fold in one
+  // step); at 1e-3 it lasted to 0.56, at 3e-3 it reached t = 1.5 with one burst, at 5e-3 and
+  // 1e-2 smoothly. The default 3e-3 is the largest that keeps the Taylor-Green pressure order
+  // (between 24 and 32 cells it fell to 0.27 at 5e-3 and -0.35 at 1e-2); free-surface cases
+  // set 1e-2 (README: Ill-conditioned shape functions). The quadratic basis is far worse
+  // conditioned on the same lattice (3.9e-3 inside at dilation 2.0), hence its own threshold.
   add_real(d, "min_reciprocal_condition", 3e-3, "",
            "Linear-basis moment matrices with a smaller reciprocal condition number are ill-conditioned: the point's "
            "support grows (max_support_growth), else it is reported",

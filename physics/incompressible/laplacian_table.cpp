@@ -33,8 +33,7 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
   // A point whose quadratic neighbourhood stays degenerate (a particle squeezed against
   // the floor layer, two planes of nodes being a quadric) falls back below to the shape
   // table's own (linear-basis) Hessian, the paper's Laplacian, rather than to Shepard.
-  MlsShapeFunctions mls(disc.kernel(), ShapeFunctionSettings{Basis::Quadratic, 2, disc.min_reciprocal_condition(Basis::Quadratic),
-                                                              disc.max_support_growth(), disc.shepard_fallback()});
+  MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Quadratic, 2));
   std::string failure;  // collective check: see Discretization::shape_functions
   try {
     mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);

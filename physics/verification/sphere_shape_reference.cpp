@@ -80,13 +80,16 @@ void SphereShapeReference::add_metrics(const Simulation& sim, Metrics& m) const 
   // step), else a march out from the centroid in half spacings to the first point outside.
   std::vector<double> inside(directions_, 0.0), outside(directions_, -1.0), r(directions_, 0.0);
   const double step = 0.5 * h;
+  // The colour at both ends of each bracket, which the root finder starts from.
+  std::vector<double> c_in, c_out;
   bool bracketed = static_cast<int>(last_radius_.size()) == directions_;
   if (bracketed) {
     for (int i = 0; i < directions_; ++i) {
       inside[i] = std::max(0.0, last_radius_[i] - step);
       outside[i] = last_radius_[i] + step;
     }
-    const std::vector<double> c_in = colour(inside), c_out = colour(outside);
+    c_in = colour(inside);
+    c_out = colour(outside);
     for (int i = 0; i < directions_ && bracketed; ++i) bracketed = c_in[i] >= 0.5 && c_out[i] < 0.5;
   }
   if (!bracketed) {
@@ -107,6 +110,8 @@ void SphereShapeReference::add_metrics(const Simulation& sim, Metrics& m) const 
     }
     for (int i = 0; i < directions_; ++i)
       if (outside[i] < 0) throw Error("sphere_shape_reference: no surface within 3 R of the centroid along a direction");
+    c_in = colour(inside);
+    c_out = colour(outside);
   }
   // Within the bracket C - 1/2 is smooth: false position with the Illinois modification
   // (the kept end's value halved when the same end stays twice) converges in a few
@@ -114,12 +119,9 @@ void SphereShapeReference::add_metrics(const Simulation& sim, Metrics& m) const 
   std::vector<double> f_in(directions_), f_out(directions_), root(directions_);
   std::vector<int> kept(directions_, 0);  // +1: the inside end stayed last time, -1: the outside end
   std::vector<char> done(directions_, 0);
-  {
-    const std::vector<double> c_in = colour(inside), c_out = colour(outside);
-    for (int i = 0; i < directions_; ++i) {
-      f_in[i] = c_in[i] - 0.5;
-      f_out[i] = c_out[i] - 0.5;
-    }
+  for (int i = 0; i < directions_; ++i) {
+    f_in[i] = c_in[i] - 0.5;
+    f_out[i] = c_out[i] - 0.5;
   }
   const double tolerance = 1e-12 * R;
   for (int iteration = 0; iteration < 60; ++iteration) {
@@ -145,8 +147,7 @@ void SphereShapeReference::add_metrics(const Simulation& sim, Metrics& m) const 
         if (kept[i] == -1) f_out[i] *= 0.5;
         kept[i] = -1;
       }
-      done[i] = f == 0 || outside[i] - inside[i] < tolerance ||
-                std::abs(f) < 1e-14;
+      done[i] = outside[i] - inside[i] < tolerance || std::abs(f) < 1e-14;
     }
   }
   last_radius_ = root;
