@@ -9,6 +9,7 @@
 #include "framework/params/declare.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
+#include "physics/incompressible/relative_density.hpp"
 #include "physics/incompressible/velocity_update.hpp"
 #include "physics/walls/walls_module.hpp"
 
@@ -65,6 +66,11 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
               "Require the velocity to be divergence-free in the configuration the particles move to "
               "(Eq. 24 with the source div v* - dt tr(grad v* grad v*); pressure_poisson.hpp); false: the "
               "paper's Eq. 24 in the current configuration");
+  add_real(v, "density_relaxation", 0.0, "",
+           "beta of the density relaxation: the interior rows of Eq. 24 ask for div v = beta (rho - 1) / dt, rho the "
+           "particles' kernel number density relative to the starting lattice's (relative_density.hpp says why), so "
+           "a fraction beta of the density error is removed per step; 0 = none (the paper's Eq. 24)",
+           0.0, 1.0);
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -103,6 +109,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       ambient_pressure_(p.get<double>("ambient_pressure")),
       surface_viscous_stress_(p.get<bool>("surface_viscous_stress")),
       steady_speed_(p.get<double>("steady_speed")),
+      density_relaxation_(p.get<double>("density_relaxation")),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
       filled_threshold_(p.sublist("free_surface").get<double>("filled_threshold")),
@@ -325,7 +332,8 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     }
     case Stage::Project: {
-      last_pressure_ = pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_);
+      const std::vector<double> target = target_divergence(sim);
+      last_pressure_ = pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_, target);
       break;
     }
     case Stage::Correct: {
@@ -341,6 +349,25 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     default: break;
   }
+}
+
+std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
+  auto& ps = sim.particles();
+  const int n = ps.num_owned();
+  const std::vector<double> rho = relative_density(ps, sim.discretization().neighbours(),
+                                                   walls_ ? &walls_->walls() : nullptr, surface_params_.support_factor);
+  std::vector<double> target;
+  if (density_relaxation_ > 0) target.assign(n, 0.0);
+  double sum = 0, volume = 0;
+  for (int p = 0; p < n; ++p) {
+    if (dirichlet_[p] || (ps.flags()[p] & kWallContact)) continue;  // only the interior rows of Eq. 24
+    sum += ps.volume()[p] * rho[p];
+    volume += ps.volume()[p];
+    if (density_relaxation_ > 0) target[p] = density_relaxation_ * (rho[p] - 1.0) / sim.dt();
+  }
+  const double total = sim.comm().sum(volume);
+  interior_density_ = total > 0 ? sim.comm().sum(sum) / total : 1.0;
+  return target;
 }
 
 void IncompressibleModule::add_surface_viscous_stress(Simulation& sim) {
@@ -403,6 +430,9 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   m.set("momentum_z", sim.comm().sum(momentum.z()), "mass*length/time", "total linear momentum, z");
   m.set("divergence_rms", std::sqrt(sim.comm().sum(div2) / sim.comm().sum(vol)), "1/time",
         "volume-weighted RMS of div v^h after the correction");
+  m.set("interior_density", interior_density_, "",
+        "volume-weighted mean over the interior rows of the kernel number density relative to a lattice's "
+        "(relative_density.hpp)");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
   m.set("grown_supports", double(sim.comm().sum(static_cast<long long>(sim.discretization().grown_supports()))), "",

@@ -63,6 +63,9 @@ class IncompressibleModule : public Module {
   void classify(Simulation& sim);
   /// Adds 2 mu n.grad(v).n to p_fs at the free-surface particles (surface_viscous_stress).
   void add_surface_viscous_stress(Simulation& sim);
+  /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
+  /// when beta = 0); sets interior_density_ either way.
+  std::vector<double> target_divergence(Simulation& sim);
 
   LaplacianForm laplacian_;
   double alpha_;
@@ -72,6 +75,8 @@ class IncompressibleModule : public Module {
   double ambient_pressure_;
   bool surface_viscous_stress_;
   double steady_speed_;
+  double density_relaxation_;  ///< beta (target_divergence)
+  double interior_density_ = 1.0;
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;
   double cone_hysteresis_;  ///< degrees (classify() says why)

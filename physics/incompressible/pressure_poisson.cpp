@@ -20,7 +20,7 @@ enum class RowKind { interior, dirichlet, wall, pinned };
 
 PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
                                         const ShapeFunctionTable& lap, const std::vector<char>& dirichlet,
-                                        const WallsModule* walls) {
+                                        const WallsModule* walls, const std::vector<double>& target_divergence) {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
@@ -88,6 +88,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
           const Mat3 L = gradient(shape, p, V);  // L(i, j) = d v*_i / d x_j
           source -= dt * (L * L).trace();
         }
+        if (!target_divergence.empty()) source -= target_divergence[p];
         b[p] = h[p] * h[p] * rho / dt * source;
         break;
       }

@@ -31,6 +31,10 @@
 // representation within the solve, and Eq. 27 interpolates with it; the velocity
 // divergence comes from the shape table that represents the velocity.
 //
+// A target divergence d_I may be given for the interior rows (the density relaxation of
+// relative_density.hpp): their source becomes div v*^h - dt tr(L* L*) - d_I, so that
+// div v^{n+1} = d_I there.
+//
 // Rows are scaled to O(1) diagonals (interior by h^2, wall by h), which changes nothing
 // in the solution and helps the incomplete factorisation. A problem with no Dirichlet row
 // (a periodic box, a closed full container) fixes phi at the particle of smallest global
@@ -71,9 +75,10 @@ class PressurePoisson {
   /// Solves for phi (field fields.phi, owned and ghosts) with v* = fields.velocity_coefficient
   /// and updates the pressure coefficients (Eq. 27). `dirichlet[p]` marks the owned
   /// particles with a Dirichlet row; wall rows are the other particles with kWallContact.
+  /// `target_divergence` (empty, or one entry per owned particle) is the d_I of the header.
   PressureStepReport run(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
                          const ShapeFunctionTable& laplacian, const std::vector<char>& dirichlet,
-                         const WallsModule* walls);
+                         const WallsModule* walls, const std::vector<double>& target_divergence = {});
 
  private:
   std::string solver_name_;
