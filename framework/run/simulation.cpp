@@ -63,15 +63,11 @@ Simulation::~Simulation() = default;
 void Simulation::create_particles() {
   const auto& blocks = params_.sublist("scene").sublist("blocks");
   std::vector<GeneratedParticle> all;
-  std::vector<Vec3> velocity_of_block;
-  std::vector<int> block_of;
-  int b = 0;
-  for (auto it = blocks.begin(); it != blocks.end(); ++it, ++b) {
+  std::vector<Vec3> velocity;
+  for (auto it = blocks.begin(); it != blocks.end(); ++it) {
     const auto& block = blocks.sublist(blocks.name(it));
     auto points = generate_block(block, blocks.name(it));
-    const auto& v = block.get<Teuchos::Array<double>>("velocity");
-    velocity_of_block.emplace_back(v[0], v[1], v[2]);
-    block_of.insert(block_of.end(), points.size(), b);
+    for (const auto& p : points) velocity.push_back(initial_velocity(block, p.position));
     all.insert(all.end(), points.begin(), points.end());
   }
   if (all.empty())
@@ -86,8 +82,8 @@ void Simulation::create_particles() {
     const int i = static_cast<int>(g - first);
     const auto& p = all[g];
     particles_.position()[i] = p.position;
-    particles_.velocity()[i] = velocity_of_block[block_of[g]];
-    particles_.smoothed_velocity()[i] = velocity_of_block[block_of[g]];
+    particles_.velocity()[i] = velocity[g];
+    particles_.smoothed_velocity()[i] = velocity[g];
     particles_.volume()[i] = p.volume;
     particles_.mass()[i] = material_.density * p.volume;
     particles_.spacing()[i] = p.spacing;

@@ -27,6 +27,10 @@ void declare_block_parameters(Teuchos::ParameterList& b) {
            "the spacing (uniform in [-jitter, jitter] per axis)", 0.0, 0.49);
   add_integer(b, "seed", 1, "Seed of the jitter's random numbers", 0);
   add_real_array(b, "velocity", {0, 0, 0}, "length/time", "Initial velocity", 3);
+  add_real_array(b, "velocity_gradient", {0, 0, 0, 0, 0, 0, 0, 0, 0}, "1/time",
+                 "Initial velocity gradient G, row-major (G_ij = d v_i / d x_j): the particles start with "
+                 "velocity + G (x - centre), centre the shape's (the box's middle)",
+                 9);
   add_real_array(b, "stretch", {1, 1, 1}, "",
                  "Factors that stretch the filled shape along x, y, z about its centre; each particle's "
                  "volume scales with their product. [s^-1/2, s^-1/2, s] turns a sphere into a spheroid of the "
@@ -54,7 +58,20 @@ void stretch_about(std::vector<GeneratedParticle>& particles, const Vec3& c, con
   }
 }
 
+/// The centre a block is stretched about and its velocity gradient acts about.
+Vec3 block_centre(const Teuchos::ParameterList& b) {
+  if (b.get<std::string>("shape") == "box") return 0.5 * (vec(b, "min") + vec(b, "max"));
+  return vec(b, "center");
+}
+
 }  // namespace
+
+Vec3 initial_velocity(const Teuchos::ParameterList& b, const Vec3& x) {
+  const auto& g = b.get<Teuchos::Array<double>>("velocity_gradient");
+  Mat3 G;
+  G << g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8];
+  return vec(b, "velocity") + G * (x - block_centre(b));
+}
 
 std::vector<GeneratedParticle> generate_block(const Teuchos::ParameterList& b, const std::string& name) {
   const std::string shape = b.get<std::string>("shape");
@@ -95,7 +112,7 @@ std::vector<GeneratedParticle> generate_block(const Teuchos::ParameterList& b, c
           const Vec3 p = lo + h * Vec3(i + offset, j + offset, k + offset);
           out.push_back({jittered(p), volume, h});
         }
-    stretch_about(out, 0.5 * (lo + hi), stretch);
+    stretch_about(out, block_centre(b), stretch);
     return out;
   }
 

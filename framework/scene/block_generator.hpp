@@ -34,4 +34,11 @@ void declare_block_parameters(Teuchos::ParameterList& block);
 std::vector<GeneratedParticle> generate_block(const Teuchos::ParameterList& block,
                                               const std::string& name);
 
+/// The initial velocity of a block's particle at x: velocity + G (x - c), G the block's
+/// velocity_gradient (row-major, G(i, j) = d v_i / d x_j) and c the shape's centre (the
+/// box's middle). G = c diag(-1, -1, 2) is the potential flow v = grad(c r^2 P2(cos theta))
+/// of a drop's l = 2 mode: a sphere set moving with it oscillates from its undeformed
+/// lattice, with da/dt = 2 c at the start for r = R (1 + a P2).
+Vec3 initial_velocity(const Teuchos::ParameterList& block, const Vec3& x);
+
 }  // namespace ispg

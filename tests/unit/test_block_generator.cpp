@@ -1,4 +1,5 @@
-// Scene blocks: the stretch of a filled shape keeps what a deformed-drop test relies on.
+// Scene blocks: the stretch of a filled shape keeps what a deformed-drop test relies on, and
+// the initial velocity field is the block's drift plus its gradient about the shape's centre.
 #include <gtest/gtest.h>
 
 #include <Teuchos_Array.hpp>
@@ -64,6 +65,25 @@ TEST(BlockGenerator, StretchScalesVolumesAndSpacing) {
 
 TEST(BlockGenerator, NonPositiveStretchIsAnError) {
   EXPECT_THROW(generate_block(sphere_block(0.1, Vec3(1.0, 0.0, 1.0)), "drop"), Error);
+}
+
+TEST(BlockGenerator, InitialVelocityIsTheBlockVelocityPlusTheGradientAboutTheCentre) {
+  // The l = 2 potential flow c (-x, -y, 2z) about the sphere's centre, on top of a drift.
+  Teuchos::ParameterList b = sphere_block(0.1, Vec3::Ones());
+  const double c = 0.19;
+  b.set("velocity", array(Vec3(0.5, 0.0, -1.0)));
+  b.set("velocity_gradient", Teuchos::Array<double>(std::vector<double>{-c, 0, 0, 0, -c, 0, 0, 0, 2 * c}));
+  const Vec3 centre(1.0, -2.0, 0.5), d(0.1, -0.2, 0.3);
+  const Vec3 v = initial_velocity(b, centre + d);
+  EXPECT_NEAR((v - Vec3(0.5 - c * d.x(), -c * d.y(), -1.0 + 2 * c * d.z())).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((initial_velocity(b, centre) - Vec3(0.5, 0.0, -1.0)).norm(), 0.0, 1e-15);
+  // A box's centre is its middle; rows of G act on the offset's components.
+  Teuchos::ParameterList box;
+  declare_block_parameters(box);
+  box.set("min", array(Vec3(0, 0, 0)));
+  box.set("max", array(Vec3(2, 4, 6)));
+  box.set("velocity_gradient", Teuchos::Array<double>(std::vector<double>{0, 1, 0, 0, 0, 0, 0, 0, 0}));
+  EXPECT_NEAR((initial_velocity(box, Vec3(1, 5, 3)) - Vec3(3, 0, 0)).norm(), 0.0, 1e-15);
 }
 
 }  // namespace ispg
