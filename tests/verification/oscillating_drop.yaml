@@ -57,6 +57,18 @@ modules:
   # so the amplitude does not decay exponentially (fast at first, slowly later), and no S is
   # kept for passing: a 10% check on this measure would pass by chance. Carrying the shifted
   # particle's velocity and pressure along (v += grad v . dr) left S = 1 at -30% to t = 1.5.
+  # With S = 1 (this file), other changes, decay time against Lamb over the whole run:
+  #  - time step at 1 / 0.5 / 0.25 times the capillary limit (543 / 1078 / 2153 steps):
+  #    -14.0% / -9.4% / -15.8%, period +0.10% / -0.10% / -0.14%: not a time-step error;
+  #  - the round lattice set moving with the mode's potential flow (block velocity_gradient
+  #    0.19 diag(-1, -1, 2), largest a 0.048) instead of the spheroid at rest: period +0.08%,
+  #    decay +51% (the swings' centre drifts by 8% of the amplitude);
+  #  - incompressible.density_relaxation 0.05: -21.7%.
+  # A damped cosine with a drifting centre fitted to windows of the same run gives -26% on
+  # t <= 1.6 and +24% on t >= 0.78 (half the step): the mode loses energy 1.3 times as fast
+  # as Lamb's for two periods, then hardly at all, and the quadrupole tensor keeps the
+  # lattice's symmetry throughout (x and y parts equal, no off-diagonal part), so the
+  # energy does not go to the other l = 2 orientations.
   incompressible:
     viscous_form: weak_stress   # traction-free free surface: the physical dissipation
     shifting: 1
