@@ -105,6 +105,10 @@ Teuchos::ParameterList framework_valid_parameters() {
   auto& s = add_section(v, "stability", "Detection of numerical blow-up");
   add_integer(s, "check_every", 1, "Steps between NaN/Inf checks of positions, velocities and pressure", 1);
   add_real(s, "max_speed", 1e30, "length/time", "A particle faster than this stops the run as unstable", 0.0);
+  add_real(s, "max_courant", 2.0, "",
+           "A particle whose speed after a step times that step is more than this many spacings stops the run as "
+           "unstable, the state before the step saved (time_loop.cpp says why); 0 = no check",
+           0.0);
 
   auto& solver = add_named_sections(v, "solvers",
       "Linear solvers by name (e.g. pressure, viscosity); keys not given take the module's defaults",

@@ -30,21 +30,42 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // The fastest particle, checked against stability.max_speed: a blow-up often shows as
-// runaway velocities a few steps before NaNs appear.
-void check_speed(const ParticleSet& ps, double max_speed, long step, const Communicator& comm) {
-  double vmax = 0.0;
-  int worst = -1;
+// runaway velocities a few steps before NaNs appear. And its Courant number |v| dt / h with
+// the step just taken, checked against stability.max_courant: the step was chosen so that
+// the speeds before it moved no particle more than `safety` spacings, so a particle that
+// would now move several spacings sped up several-fold within one step. That is a burst,
+// caught before the pressure solve that follows fails on it (measured on a drop on a pad:
+// without this check the state saved after a failed solve already had particles at speed
+// 44, the burst itself); the state before the step is then the one saved.
+void check_speed(const ParticleSet& ps, double max_speed, double max_courant, double dt, long step,
+                 const Communicator& comm) {
+  double vmax = 0.0, courant = 0.0;
+  int worst = -1, fastest_per_spacing = -1;
   for (int i = 0; i < ps.num_owned(); ++i) {
-    const double v = ps.velocity()[i].norm();
+    const double v = std::max(ps.velocity()[i].norm(), ps.smoothed_velocity()[i].norm());
     if (v > vmax) vmax = v, worst = i;
+    const double c = v * dt / ps.spacing()[i];
+    if (c > courant) courant = c, fastest_per_spacing = i;
   }
   const double global = comm.max(vmax);
-  if (global <= max_speed) return;
+  const double global_courant = comm.max(courant);
   std::ostringstream s;
-  s << "step " << step << ": particle speed " << global << " exceeds stability.max_speed " << max_speed;
-  if (vmax == global && worst >= 0)
-    s << " (particle " << ps.global_id()[worst] << " at " << ps.position()[worst].transpose() << ")";
-  throw InstabilityError(s.str());
+  if (global > max_speed) {
+    s << "step " << step << ": particle speed " << global << " exceeds stability.max_speed " << max_speed;
+    if (vmax == global && worst >= 0)
+      s << " (particle " << ps.global_id()[worst] << " at " << ps.position()[worst].transpose() << ")";
+    throw InstabilityError(s.str());
+  }
+  if (max_courant > 0 && global_courant > max_courant) {
+    s << "step " << step << ": a particle's speed times the step is " << global_courant
+      << " spacings, above stability.max_courant " << max_courant << " (a burst: the speed grew several-fold in one step)";
+    if (courant == global_courant && fastest_per_spacing >= 0)
+      s << " (particle " << ps.global_id()[fastest_per_spacing] << " at "
+        << ps.position()[fastest_per_spacing].transpose() << ", speed "
+        << std::max(ps.velocity()[fastest_per_spacing].norm(), ps.smoothed_velocity()[fastest_per_spacing].norm())
+        << ")";
+    throw InstabilityError(s.str());
+  }
 }
 
 }  // namespace
@@ -70,6 +91,7 @@ RunResult TimeLoop::run() {
   const double checkpoint_wall = out.get<double>("checkpoint_wall_seconds");
   const int check_every = stab.get<int>("check_every");
   const double max_speed = stab.get<double>("max_speed");
+  const double max_courant = stab.get<double>("max_courant");
   const std::string progress_mode = options_.progress.empty() ? out.get<std::string>("progress") : options_.progress;
   ProgressReporter progress(parse_progress_mode(progress_mode, comm.is_root()), end_time, max_steps,
                             out.get<double>("log_interval"), std::cout);
@@ -169,7 +191,7 @@ RunResult TimeLoop::run() {
 
       if (sim_.step_ % check_every == 0) {
         check_finite_fields(sim_.particles_, sim_.step_, comm);
-        check_speed(sim_.particles_, max_speed, sim_.step_, comm);
+        check_speed(sim_.particles_, max_speed, max_courant, dt, sim_.step_, comm);
       }
       int iterations = 0;
       for (const auto& r : sim_.solves_this_step_) iterations += r.iterations;
