@@ -89,6 +89,11 @@ void Discretization::initialise(ParticleSet& ps) {
   rebuild(ps);
 }
 
+void Discretization::rebuild_as_restarted(ParticleSet& ps) {
+  rebuilds_ = 0;
+  initialise(ps);
+}
+
 void Discretization::rebuild(ParticleSet& ps) {
   // Re-sorting by cell keeps neighbours close in memory (platform.md: 6x at 1e6
   // particles); the partition is refreshed at the same time, so ranks stay balanced as

@@ -64,6 +64,10 @@ class Discretization {
   void set_reduced_basis_normals(int vector_field_index) { reduced_basis_normals_ = vector_field_index; }
   /// Distributes freshly created (or restarted) particles and builds everything. Collective.
   void initialise(ParticleSet& particles);
+  /// Rebuilds everything as initialise() does for a restart from a checkpoint of the
+  /// current state (partition, cell sort, halo, neighbour lists, with the sort cadence
+  /// counted from here), so the run goes on exactly as a restart from it would. Collective.
+  void rebuild_as_restarted(ParticleSet& particles);
   /// Brings the discretization up to date after the particles moved. Collective.
   void update(ParticleSet& particles);
   /// Marks the shape functions stale without moving (e.g. after a restart).

@@ -115,6 +115,11 @@ LinearSolver& Simulation::solver(const std::string& name, const Teuchos::Paramet
   return *solvers_.emplace(name, std::move(solver)).first->second;
 }
 
+void Simulation::rebuild_as_restarted() {
+  for (auto& [name, solver] : solvers_) solver->reset_preconditioner();
+  discretization_->rebuild_as_restarted(particles_);
+}
+
 void Simulation::record_solve(const SolveReport& report) {
   solves_this_step_.push_back(report);
   auto& t = solver_totals_[report.solver];

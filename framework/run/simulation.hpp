@@ -76,6 +76,12 @@ class Simulation {
   /// solver layer's defaults.
   LinearSolver& solver(const std::string& name,
                        const Teuchos::ParameterList& module_defaults = Teuchos::ParameterList());
+  /// What a restart from a checkpoint of the current state rebuilds, rebuilt here: every
+  /// solver's preconditioner is dropped (MueLu keeps its first setup's aggregates) and the
+  /// discretization rebuilt as after a restart (neighbour lists, cell sort). The time loop
+  /// calls it after each step-count checkpoint, so a run restarted from that checkpoint
+  /// repeats the uninterrupted run bit for bit (tests/mpi/test_restart.cpp).
+  void rebuild_as_restarted();
   /// Modules report every solve here; the time loop logs it and sums iterations per step.
   void record_solve(const SolveReport& report);
   const std::vector<SolveReport>& solves_this_step() const { return solves_this_step_; }

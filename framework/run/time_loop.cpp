@@ -204,10 +204,16 @@ RunResult TimeLoop::run() {
                               [&](const ModuleSlot& s) { return s.module->at_steady_state(sim_); });
       // Checkpoint on the step count or on wall time (decided on rank 0, so all agree).
       const bool wall_due = comm.max(seconds_since(last_checkpoint) >= checkpoint_wall ? 1 : 0) == 1;
-      if ((checkpoint_every > 0 && sim_.step_ % checkpoint_every == 0) || wall_due) {
+      const bool step_due = checkpoint_every > 0 && sim_.step_ % checkpoint_every == 0;
+      if (step_due || wall_due) {
         output_.write_checkpoint(sim_.particles_, sim_.checkpoint_header());
         last_checkpoint = Clock::now();
       }
+      // The reused preconditioners and the neighbour lists (built at earlier positions, in
+      // an earlier particle order) are state the checkpoint does not hold: rebuilt here as a
+      // restart rebuilds them. Not at the wall-time checkpoints, whose steps depend on the
+      // machine's speed: a restart from one agrees with the uninterrupted run to round-off.
+      if (step_due) sim_.rebuild_as_restarted();
       std::string extra;
       if (iterations > 0) extra = std::to_string(iterations) + " solver its";
       progress.update(sim_.time_, sim_.step_, dt, extra);

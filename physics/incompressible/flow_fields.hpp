@@ -2,8 +2,10 @@
 // The particle fields of the incompressible flow module, shared by the files of its step.
 //
 // State (checkpointed): position, velocity (the unsmoothed particle velocity v-hat of
-// Eq. 15 and 31) and pressure (nodal coefficients p_I, Eq. 22). Everything else is
-// recomputed within a step:
+// Eq. 15 and 31) and pressure (nodal coefficients p_I, Eq. 22), and the last solutions
+// velocity_coefficient, projected_velocity and phi, which the next step's iterative solves
+// start from: without them a restarted run parted from the uninterrupted one at round-off
+// (tests/mpi/test_restart.cpp). Everything else is recomputed within a step:
 //  - velocity_coefficient: the nodal velocity coefficients V_I of Eq. 14/16, after the
 //    prediction V*, after the correction V^{n+1};
 //  - projected_velocity: V^n, the coefficients that represent v-hat^n in the current

@@ -70,6 +70,15 @@ class WallsModule : public Module {
   /// The fluid-side normals of every wall face nearer than `reach` to x (replaces `faces`).
   void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
 
+  /// The checkpoint keeps whether the particles' wall flags are a previous classification
+  /// (classify's entry hysteresis acts on them): without it the first step after a restart
+  /// classified afresh and the restarted run parted from the uninterrupted one.
+  void save_state(ModuleState& state) const override { state["classified"] = classified_ ? 1.0 : 0.0; }
+  void load_state(const ModuleState& state) override {
+    const auto it = state.find("classified");
+    classified_ = it != state.end() && it->second != 0.0;
+  }
+
   VectorFieldId wall_normal_field() const { return wall_normal_; }
   IntegerFieldId wall_index_field() const { return wall_index_; }
   /// The boundary condition of local particle p's wall; p must be a wall particle.

@@ -5,8 +5,11 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "framework/core/error.hpp"
 #include "framework/output/checkpoint.hpp"
@@ -30,10 +33,10 @@ std::string scratch(const std::string& name) {
          std::to_string(Communicator().size()) + "/" + name;
 }
 
-// Final state by global id: position and temperature.
+// Final state by global id: position and one scalar field (temperature, pressure).
 using State = std::map<long long, std::array<double, 4>>;
 
-State run(const RunOptions& options, long* final_step = nullptr) {
+State run(const RunOptions& options, long* final_step = nullptr, const std::string& field = "temperature") {
   Communicator comm;
   auto input = params::read_case_file(options.case_file);
   const auto valid = case_valid_parameters(module_registry());
@@ -44,7 +47,7 @@ State run(const RunOptions& options, long* final_step = nullptr) {
   TimeLoop(sim, output, options).run();
   if (final_step) *final_step = sim.step();
   const auto& ps = sim.particles();
-  const auto& T = ps.scalar(ScalarFieldId{ps.find_field("temperature")});
+  const auto& T = ps.scalar(ScalarFieldId{ps.find_field(field)});
   // Gather the whole state on every rank for the comparison.
   std::vector<double> mine;
   for (int i = 0; i < ps.num_owned(); ++i) {
@@ -93,6 +96,60 @@ TEST(Restart, RestartedRunReproducesTheUninterruptedOneBitForBit) {
   const auto summary = read_json_file(resumed.output_dir + "/summary.json");
   EXPECT_EQ(summary.at("steps").as_number(), 10);
   EXPECT_EQ(summary.at("steps_this_run").as_number(), 5);
+}
+
+// Runs `case_file` to its end with a checkpoint every `every` steps, restarts from the one
+// at step `every` and counts the values (position, `field`) that differ at the end.
+int restart_differences(const std::string& case_file, const std::string& name, std::vector<std::string> overrides,
+                        int every, const std::string& field) {
+  RunOptions full;
+  full.case_file = case_file;
+  full.output_dir = scratch(name + "_uninterrupted");
+  full.progress = "none";
+  overrides.push_back("output.checkpoint_every=" + std::to_string(every));
+  overrides.push_back("output.checkpoint_keep=100");
+  full.overrides = overrides;
+  long steps = 0;
+  const State reference = run(full, &steps, field);
+  EXPECT_GT(steps, every + 5);
+  char file[64];
+  std::snprintf(file, sizeof file, "/checkpoints/checkpoint_%06d.h5", every);
+  const std::string checkpoint = full.output_dir + file;
+  EXPECT_TRUE(std::filesystem::exists(checkpoint)) << checkpoint;
+  RunOptions resumed = full;
+  resumed.output_dir = scratch(name + "_restarted");
+  resumed.restart_file = checkpoint;
+  long resumed_steps = 0;
+  const State restarted = run(resumed, &resumed_steps, field);
+  EXPECT_EQ(resumed_steps, steps);
+  EXPECT_EQ(reference.size(), restarted.size());
+  int differing = 0;
+  for (const auto& [id, values] : reference) {
+    const auto& other = restarted.at(id);
+    for (int c = 0; c < 4; ++c) differing += values[c] != other[c];
+  }
+  return differing;
+}
+
+TEST(Restart, ACollapsingColumnRestartsBitForBit) {
+  // The dam break: particles move, neighbour lists are rebuilt and re-sorted, the solvers
+  // reuse their preconditioners; the run after a step-count checkpoint rebuilds all that
+  // as the restart does (Simulation::rebuild_as_restarted).
+  EXPECT_EQ(restart_differences(std::string(ISPG_SOURCE_DIR) + "/tests/verification/dam_break.yaml", "column",
+                                {"time.end_time=0.3"}, 10, "pressure"),
+            0)
+      << "values that differ between the uninterrupted and the restarted run";
+}
+
+TEST(Restart, ADropOnAPadRestartsBitForBit) {
+  // Tutorial 01's drop spreading on its pad: walls, free surface, surface tension and
+  // wall adhesion. (The walls module's entry hysteresis is checkpointed as well; no
+  // particle of this short run is in its band.)
+  if (Communicator().size() > 1) GTEST_SKIP() << "module surface_tension runs on one rank only";
+  EXPECT_EQ(restart_differences(std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml", "pad",
+                                {"time.end_time=0.25"}, 20, "pressure"),
+            0)
+      << "values that differ between the uninterrupted and the restarted run";
 }
 
 // A module that breaks the state on purpose: at step `at_step` it writes NaN into the
