@@ -34,9 +34,10 @@ double seconds_since(Clock::time_point t0) {
 // the step just taken, checked against stability.max_courant: the step was chosen so that
 // the speeds before it moved no particle more than `safety` spacings, so a particle that
 // would now move several spacings sped up several-fold within one step. That is a burst,
-// caught before the pressure solve that follows fails on it (measured on a drop on a pad:
-// without this check the state saved after a failed solve already had particles at speed
-// 44, the burst itself); the state before the step is then the one saved.
+// caught before the pressure solve that follows fails on it; the state before the step is
+// then the one saved. Measured on a drop on a pad that burst: stopped at step 117 (speed 29),
+// step 116 (speed 3.6) saved; without the check the solve of step 118 failed and the state
+// saved was step 117's, the burst itself.
 void check_speed(const ParticleSet& ps, double max_speed, double max_courant, double dt, long step,
                  const Communicator& comm) {
   double vmax = 0.0, courant = 0.0;
