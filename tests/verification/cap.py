@@ -49,17 +49,21 @@ def main():
                   cap_height=cap["height"], cap_width=cap["width"],
                   height_error=height / cap["height"] - 1, width_error=width / cap["width"] - 1,
                   level_set_volume_error=metric(summary, "cap_level_set_volume_error"),
+                  interior_density=metric(summary, "interior_density"),
                   kinetic_energy_end=ke[-1], kinetic_energy_max=max(ke), simulated_time=summary["simulated_time"])
     print("theta %g, %d per edge: height %.5f (cap %.5f, %+.2f%%), width %.5f (cap %.5f, %+.2f%%), angle %.2f, "
-          "level-set volume %+.2f%%, KE end/max %.2e" % (
+          "level-set volume %+.2f%%, interior density %.3f, KE end/max %.2e" % (
               args.angle, n, height, cap["height"], 100 * record["height_error"], width, cap["width"],
-              100 * record["width_error"], theta, 100 * record["level_set_volume_error"], ke[-1] / max(ke)))
+              100 * record["width_error"], theta, 100 * record["level_set_volume_error"], record["interior_density"],
+              ke[-1] / max(ke)))
     checks = Checks()
     tag = "(%g degrees, %d per edge)" % (args.angle, n)
     checks.at_most("run completed " + tag, 0 if summary["status"] == "completed" else 1, 0)
     checks.at_most("|height error| " + tag, abs(record["height_error"]), 0.01)
     checks.at_most("|width error| " + tag, abs(record["width_error"]), 0.01)
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
+    # The particles' volumes are constant, so this cannot fail; the space they fill is the
+    # level-set volume and the interior density (relative_density.hpp), reported only.
     checks.at_most("particle volume drift " + tag, abs(record["volume_drift"]), 0.001)
     checks.at_most("kinetic energy at the end / largest " + tag, ke[-1] / max(ke), 1e-3)
     finish(args, "cap_%g" % args.angle, record, checks)
