@@ -25,6 +25,8 @@
 //    error went from +4.9% to -2.2%, but the layer on the pad (Neumann rows, no target)
 //    stayed 7% spread, the contact angle of the shape went from 60.2 to 62.1 degrees, and
 //    height and width from +2.2%, +1.8% to +2.4%, -1.8% (beta 0.2: +2.7%, -2.1%, 62.4);
+//    at 16 per edge it brought the cap from -2.5%, +5.8%, 56.0 degrees (the particles
+//    filling 8.6% more space) to -1.15%, +0.72%, 59.1 degrees (+0.08%);
 //  - at 120 degrees: +0.4%, +2.5% to +0.0%, +2.1% (angle 120.5);
 //  - dam break, 10 across a: the interior density stays at 1.00 without it until the
 //    surge is under way (T = 1.9); with it the front ran further ahead (+19.5% against
