@@ -19,8 +19,8 @@
 // particle one spacing below a flat surface layer that costs about 1e-3 with f = 2.1.
 //
 // The module's density_relaxation (beta) asks the interior rows of Eq. 24 for
-// div v = beta (rho - 1) / dt. Measured with beta = 0.05 (off by default, as none of these
-// runs improved on the checks they belong to):
+// div v = beta (rho - 1) / dt. Measured with beta = 0.05 (off by default: only the cap at
+// 16 per edge improved; the dam break and the oscillating drop got worse):
 //  - tutorial 01 at 60 degrees: the interior held at rho = 0.999 and the level-set volume
 //    error went from +4.9% to -2.2%, but the layer on the pad (Neumann rows, no target)
 //    stayed 7% spread, the contact angle of the shape went from 60.2 to 62.1 degrees, and
