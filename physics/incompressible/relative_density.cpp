@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "framework/core/constants.hpp"
+#include "framework/kernels/wendland_c2_kernel.hpp"
 #include "framework/particles/particle_set.hpp"
 #include "geometry/walls/wall_set.hpp"
 #include "physics/incompressible/free_surface_detection.hpp"
@@ -10,12 +10,9 @@
 namespace ispg {
 
 namespace {
-// The Wendland C2 kernel of unit radius, normalised to one over the unit ball.
-double wendland(double q) {
-  if (q >= 1.0) return 0.0;
-  const double t = 1.0 - q, t2 = t * t;
-  return 21.0 / (2.0 * kPi) * t2 * t2 * (1.0 + 4.0 * q);
-}
+// The Wendland C2 kernel of unit radius, normalised to one over the unit ball (the
+// framework's profile; the free-surface detection's filled fraction uses the same).
+double wendland(double q) { return WendlandC2Profile::value(q) / WendlandC2Profile::kBallIntegral; }
 }  // namespace
 
 double lattice_number_density(double support_factor) {
