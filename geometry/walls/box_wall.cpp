@@ -32,4 +32,19 @@ void BoxWall::near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals
   }
 }
 
+void BoxWall::near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (x[axis] - lower_[axis] < reach) {
+      Vec3 point = x;
+      point[axis] = lower_[axis];
+      planes.push_back({point, Vec3::Unit(axis)});
+    }
+    if (upper_[axis] - x[axis] < reach) {
+      Vec3 point = x;
+      point[axis] = upper_[axis];
+      planes.push_back({point, -Vec3::Unit(axis)});
+    }
+  }
+}
+
 }  // namespace ispg

@@ -22,6 +22,12 @@ struct WallPointQuery {
   Vec3 normal;             ///< unit n_w at closest_point, pointing into the fluid
 };
 
+/// A plane piece of a wall surface: a point on it and its unit normal into the fluid.
+struct WallPlane {
+  Vec3 point;
+  Vec3 normal;
+};
+
 class Wall {
  public:
   explicit Wall(std::string name) : name_(std::move(name)) {}
@@ -45,6 +51,14 @@ class Wall {
   virtual void near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals) const {
     const WallPointQuery q = query(x);
     if (q.signed_distance < reach) normals.push_back(q.normal);
+  }
+
+  /// The tangent planes of the same pieces (near_faces), appended to `planes`: exact for
+  /// plane faces, first order for a curved surface (the default: the tangent plane at the
+  /// closest point). Mirror images of particles are reflected across them.
+  virtual void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {
+    const WallPointQuery q = query(x);
+    if (q.signed_distance < reach) planes.push_back({q.closest_point, q.normal});
   }
 
   /// The projector onto the directions along which translating the wall leaves it the

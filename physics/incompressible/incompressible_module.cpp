@@ -40,6 +40,16 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "A of the particle shift -A h |v| dt grad C towards a uniform spacing, tangential at the free "
            "surface and along walls (velocity_update.hpp: particle_shift; Lind et al. 2012 use 2); 0 = none",
            0.0, 10.0);
+  add_real(v, "shift_pair_repulsion", 0.0, "",
+           "R of the shift's close-pair term: each neighbour's kernel gradient in grad C is weighted by "
+           "1 + R (W(r) / W(h))^4 (velocity_update.hpp); 0 = off",
+           0.0, 10.0);
+  add_boolean(v, "shift_leaves_walls", false,
+              "A wall particle's shift keeps its part away from the walls (only the part into them is removed); "
+              "false: only its part along the walls");
+  add_boolean(v, "shift_correction", false,
+              "A shifted particle takes the velocity and pressure of the point it is shifted to (first-order "
+              "Taylor correction; velocity_update.hpp); false: it keeps its own");
   add_boolean(v, "shift_wall_images", false,
               "The shift's concentration C includes the mirror images of the particles across the nearest wall "
               "(velocity_update.cpp says what it changed, measured)");
@@ -71,6 +81,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "particles' kernel number density relative to the starting lattice's (relative_density.hpp says why), so "
            "a fraction beta of the density error is removed per step; 0 = none (the paper's Eq. 24)",
            0.0, 1.0);
+  add_choice(v, "wall_rows", "neumann", {"neumann", "mirror_continuity"},
+             "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
+             "velocity); mirror_continuity = the interior row of Eq. 24 on the support completed by the mirror "
+             "images of the neighbours across the wall planes (mirrored_wall_rows.hpp says why)");
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -104,12 +118,13 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
                                                                      : LaplacianForm::quadratic_hessian),
       alpha_(p.get<double>("alpha")),
       smoothing_(p.get<double>("velocity_smoothing")),
-      shifting_(p.get<double>("shifting")),
-      shift_wall_images_(p.get<bool>("shift_wall_images")),
+      shift_{p.get<double>("shifting"), p.get<bool>("shift_wall_images"), p.get<bool>("shift_correction"),
+             p.get<double>("shift_pair_repulsion"), p.get<bool>("shift_leaves_walls")},
       ambient_pressure_(p.get<double>("ambient_pressure")),
       surface_viscous_stress_(p.get<bool>("surface_viscous_stress")),
       steady_speed_(p.get<double>("steady_speed")),
       density_relaxation_(p.get<double>("density_relaxation")),
+      mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
       filled_threshold_(p.sublist("free_surface").get<double>("filled_threshold")),
@@ -333,7 +348,15 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
     }
     case Stage::Project: {
       const std::vector<double> target = target_divergence(sim);
-      last_pressure_ = pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_, target);
+      const MirroredWallRows* mirrored = nullptr;
+      if (mirror_wall_rows_ && walls_) {
+        std::vector<char> rows(n);
+        for (int p = 0; p < n; ++p) rows[p] = !dirichlet_[p] && (ps.flags()[p] & kWallContact);
+        mirrored_rows_.build(sim, *lap_, rows, *walls_);
+        mirrored = &mirrored_rows_;
+      }
+      last_pressure_ =
+          pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_, target, mirrored);
       break;
     }
     case Stage::Correct: {
@@ -344,8 +367,8 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     }
     case Stage::Move:
-      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_, alpha_ < 1.0 || smoothing_ > 0, walls_, shifting_,
-                                  shift_wall_images_);
+      max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_,
+                                  alpha_ < 1.0 || smoothing_ > 0, walls_, shift_);
       break;
     default: break;
   }
@@ -360,7 +383,9 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   if (density_relaxation_ > 0) target.assign(n, 0.0);
   double sum = 0, volume = 0;
   for (int p = 0; p < n; ++p) {
-    if (dirichlet_[p] || (ps.flags()[p] & kWallContact)) continue;  // only the interior rows of Eq. 24
+    if (dirichlet_[p]) continue;
+    // The interior rows of Eq. 24, and the wall particles' when they hold it too.
+    if ((ps.flags()[p] & kWallContact) && !mirror_wall_rows_) continue;
     sum += ps.volume()[p] * rho[p];
     volume += ps.volume()[p];
     if (density_relaxation_ > 0) target[p] = density_relaxation_ * (rho[p] - 1.0) / sim.dt();
@@ -435,6 +460,9 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
         "(relative_density.hpp)");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
+  if (mirror_wall_rows_)
+    m.set("mirrored_wall_rows", double(last_pressure_.mirrored_wall_rows), "",
+          "wall particles with the interior row on mirror images (wall_rows: mirror_continuity)");
   m.set("grown_supports", double(sim.comm().sum(static_cast<long long>(sim.discretization().grown_supports()))), "",
         "shape-function rows computed on a grown support so far (discretization.max_support_growth)");
   m.set("shepard_rows", double(sim.comm().sum(static_cast<long long>(sim.discretization().shepard_rows()))), "",

@@ -28,8 +28,10 @@
 #include "physics/incompressible/flow_fields.hpp"
 #include "physics/incompressible/free_surface_detection.hpp"
 #include "physics/incompressible/laplacian_table.hpp"
+#include "physics/incompressible/mirrored_wall_rows.hpp"
 #include "physics/incompressible/pressure_poisson.hpp"
 #include "physics/incompressible/velocity_prediction.hpp"
+#include "physics/incompressible/velocity_update.hpp"
 
 namespace ispg {
 
@@ -70,13 +72,14 @@ class IncompressibleModule : public Module {
   LaplacianForm laplacian_;
   double alpha_;
   double smoothing_;
-  double shifting_;
-  bool shift_wall_images_;
+  ParticleShiftSettings shift_;
   double ambient_pressure_;
   bool surface_viscous_stress_;
   double steady_speed_;
   double density_relaxation_;  ///< beta (target_divergence)
   double interior_density_ = 1.0;
+  bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
+  MirroredWallRows mirrored_rows_;
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;
   double cone_hysteresis_;  ///< degrees (classify() says why)

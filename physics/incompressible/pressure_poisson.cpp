@@ -8,6 +8,7 @@
 #include "framework/linalg/linear_solver.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
+#include "physics/incompressible/mirrored_wall_rows.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -15,12 +16,13 @@ namespace ispg {
 PressurePoisson::~PressurePoisson() = default;
 
 namespace {
-enum class RowKind { interior, dirichlet, wall, pinned };
+enum class RowKind { interior, dirichlet, wall, mirrored_wall, pinned };
 }
 
 PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
                                         const ShapeFunctionTable& lap, const std::vector<char>& dirichlet,
-                                        const WallsModule* walls, const std::vector<double>& target_divergence) {
+                                        const WallsModule* walls, const std::vector<double>& target_divergence,
+                                        const MirroredWallRows* mirrored) {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
@@ -39,7 +41,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
       kind[p] = RowKind::dirichlet;
       ++local_dirichlet;
     } else if (walls && (flags[p] & kWallContact)) {
-      kind[p] = RowKind::wall;
+      kind[p] = mirrored && mirrored->has_row(p) ? RowKind::mirrored_wall : RowKind::wall;
     }
   }
   report.dirichlet_rows = sim.comm().sum(local_dirichlet);
@@ -52,12 +54,14 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
       if (ps.global_id()[p] == global_smallest) kind[p] = RowKind::pinned;
     report.pinned = true;
   }
-  long long walls_here = 0, interior_here = 0;
+  long long walls_here = 0, mirrored_here = 0, interior_here = 0;
   for (int p = 0; p < n; ++p) {
     walls_here += kind[p] == RowKind::wall;
+    mirrored_here += kind[p] == RowKind::mirrored_wall;
     interior_here += kind[p] == RowKind::interior;
   }
   report.wall_rows = sim.comm().sum(walls_here);
+  report.mirrored_wall_rows = sim.comm().sum(mirrored_here);
   report.interior_rows = sim.comm().sum(interior_here);
 
   if (!matrix_ || pattern_version_ != disc.pattern_version()) {
@@ -69,6 +73,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
     switch (kind[p]) {
       case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
       case RowKind::wall: return h[p] * wall_normal[p].dot(lap.gradient[k]);
+      case RowKind::mirrored_wall: return h[p] * h[p] * mirrored->laplacian(k);
       case RowKind::dirichlet: return lap.value[k];
       case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;
     }
@@ -92,12 +97,20 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
         b[p] = h[p] * h[p] * rho / dt * source;
         break;
       }
+      case RowKind::mirrored_wall: {
+        const Mat3 L = mirrored->velocity_gradient(p, V);
+        double source = L.trace() + mirrored->neumann_shift(p, V);
+        if (moving_configuration_) source -= dt * (L * L).trace();
+        if (!target_divergence.empty()) source -= target_divergence[p];
+        b[p] = h[p] * h[p] * rho / dt * source;
+        break;
+      }
       case RowKind::wall: b[p] = h[p] * rho / dt * wall_normal[p].dot(interpolate(shape, p, V)); break;
       case RowKind::dirichlet: b[p] = p_fs[p] - p_interp[p] + mu * divergence_star[p]; break;
       case RowKind::pinned: b[p] = 0.0; break;
     }
   }
-  if (report.pinned && report.wall_rows == 0) {
+  if (report.pinned && report.wall_rows == 0 && report.mirrored_wall_rows == 0) {
     // A periodic domain without walls: sum_I V_I div v*(x_I) vanishes in the continuum
     // (Gauss), not in the discrete sums. Its residual would all land on the pinned
     // particle (measured on the Taylor-Green vortex: the pressure error peaked there and

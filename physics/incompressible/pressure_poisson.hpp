@@ -41,6 +41,9 @@
 // id to 0, which removes the constant null space; the pressure is then defined up to a
 // constant, as it physically is.
 //
+// With `mirrored` rows (mirrored_wall_rows.hpp) a wall particle that has one gets the
+// interior row of Eq. 24 on its mirror-completed support instead of Eq. 26.
+//
 // Free-surface particles that are also wall particles (at a contact line) get the
 // Dirichlet row: the gas is on their free side.
 #include <memory>
@@ -52,13 +55,15 @@
 
 namespace ispg {
 
+class MirroredWallRows;
 class Simulation;
 class WallsModule;
 
 /// What the pressure step reports for the module's metrics.
 struct PressureStepReport {
   long long dirichlet_rows = 0;
-  long long wall_rows = 0;
+  long long wall_rows = 0;           ///< Neumann rows (Eq. 26)
+  long long mirrored_wall_rows = 0;  ///< wall particles with the interior row on mirror images
   long long interior_rows = 0;
   bool pinned = false;  ///< no Dirichlet row: one particle's phi fixed to 0
 };
@@ -76,9 +81,11 @@ class PressurePoisson {
   /// and updates the pressure coefficients (Eq. 27). `dirichlet[p]` marks the owned
   /// particles with a Dirichlet row; wall rows are the other particles with kWallContact.
   /// `target_divergence` (empty, or one entry per owned particle) is the d_I of the header.
+  /// `mirrored` (optional) holds the mirror-image rows of wall particles, built on `laplacian`.
   PressureStepReport run(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
                          const ShapeFunctionTable& laplacian, const std::vector<char>& dirichlet,
-                         const WallsModule* walls, const std::vector<double>& target_divergence = {});
+                         const WallsModule* walls, const std::vector<double>& target_divergence = {},
+                         const MirroredWallRows* mirrored = nullptr);
 
  private:
   std::string solver_name_;

@@ -1,6 +1,7 @@
 #include "physics/incompressible/velocity_update.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "framework/core/error.hpp"
@@ -98,8 +99,9 @@ void smooth(const Simulation& sim, const std::vector<Vec3>& u, double eps, std::
 }
 }  // namespace
 
-std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, const WallsModule* walls, double A,
-                                 const std::vector<Vec3>& velocity, bool wall_images) {
+std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, const WallsModule* walls,
+                                 const ParticleShiftSettings& settings, const std::vector<Vec3>& velocity) {
+  const double A = settings.strength;
   const auto& ps = sim.particles();
   const auto& disc = sim.discretization();
   const auto& list = disc.neighbours(Basis::Linear);
@@ -111,15 +113,22 @@ std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, con
   std::vector<Vec3> shift(n, Vec3::Zero());
   for (int j = 0; j < n; ++j) {
     Vec3 grad_c = Vec3::Zero();
+    // W at the particle spacing, the close-pair term's reference (along x: the kernels'
+    // supports are spheres or axis-aligned boxes, and the lattice spacing is along an axis).
+    const double w_spacing =
+        settings.pair_repulsion > 0 ? kernel.evaluate(Vec3(ps.spacing()[j], 0, 0), support[j], 0).value : 0.0;
     for (int k = list.begin(j); k < list.end(j); ++k) {
       const LocalIndex I = list.neighbours[k];
       if (I == j) continue;
       const Vec3 r = ps.position()[j] - ps.position()[I];
       const Vec3 a = 0.5 * (support[j] + support[I]);
       if (!kernel.in_support(r, a)) continue;
-      grad_c += ps.volume()[I] * kernel.evaluate(r, a, 1).gradient;
+      const KernelDerivatives w = kernel.evaluate(r, a, 1);
+      double weight = 1.0;
+      if (w_spacing > 0) weight += settings.pair_repulsion * std::pow(w.value / w_spacing, 4);
+      grad_c += weight * ps.volume()[I] * w.gradient;
     }
-    if (walls && wall_images) {
+    if (walls && settings.wall_images) {
       // Behind a wall the support is empty, and the gradient alone draws the layers next
       // to it towards the wall. The mirror images of the neighbours, and of the particle
       // itself, across the nearest wall's tangent plane fill it as the fluid would.
@@ -146,7 +155,8 @@ std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, con
     const double h = ps.spacing()[j];
     Vec3 d = -A * h * velocity[j].norm() * dt * grad_c;
     if (ps.flags()[j] & kFreeSurface) d -= d.dot(normal[j]) * normal[j];  // the surface stays where it is
-    if (walls && (ps.flags()[j] & kWallContact)) d = walls->tangential_part(ps.position()[j], h, d);
+    if (walls && (ps.flags()[j] & kWallContact))
+      d = settings.leave_walls ? walls->remove_inflow(ps.position()[j], h, d) : walls->tangential_part(ps.position()[j], h, d);
     const double limit = 0.1 * h;
     if (d.norm() > limit) d *= limit / d.norm();
     shift[j] = d;
@@ -154,9 +164,33 @@ std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, con
   return shift;
 }
 
+void take_fields_at_shift(ParticleSet& ps, const ShapeFunctionTable& shape, const std::vector<Vec3>& V,
+                          const std::vector<Vec3>& shift, const WallsModule* walls) {
+  // The shift moves a particle through the flow, not with it: without this it carries its
+  // velocity to where the flow has another, a numerical diffusion of momentum (the idea of
+  // correcting shifted particles by a Taylor expansion is Xu et al. 2009 and Lind et al.
+  // 2012). The gradients are those of the velocity coefficients V and of the pressure
+  // coefficients, at the positions before the move; a wall particle's corrected velocity
+  // gets the wall condition again.
+  const int n = ps.num_owned();
+  auto& v_hat = ps.velocity();
+  auto& v_smooth = ps.smoothed_velocity();
+  const auto& pressure = ps.pressure();
+  std::vector<double> p_new(n);
+  for (int j = 0; j < n; ++j) {
+    const Mat3 L = gradient(shape, j, V);
+    v_hat[j] += L * shift[j];
+    v_smooth[j] += L * shift[j];
+    wall_condition(ps, walls, j, v_hat[j]);
+    wall_condition(ps, walls, j, v_smooth[j]);
+    p_new[j] = pressure[j] + gradient(shape, j, pressure).dot(shift[j]);
+  }
+  std::copy(p_new.begin(), p_new.end(), ps.pressure().begin());
+}
+
 double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape, double alpha,
-                      double smoothing, bool have_projection, const WallsModule* walls, double shifting,
-                      bool shift_wall_images) {
+                      double smoothing, bool have_projection, const WallsModule* walls,
+                      const ParticleShiftSettings& shift_settings) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double dt = sim.dt();
@@ -189,9 +223,10 @@ double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     wall_condition(ps, walls, j, v_hat[j]);
     vmax = std::max(vmax, vs.norm());
   }
+  const bool shifting = shift_settings.strength > 0;
   const std::vector<Vec3> shift =
-      shifting > 0 ? particle_shift(sim, f, walls, shifting, v_smooth, shift_wall_images)
-                   : std::vector<Vec3>(n, Vec3::Zero());
+      shifting ? particle_shift(sim, f, walls, shift_settings, v_smooth) : std::vector<Vec3>(n, Vec3::Zero());
+  if (shifting && shift_settings.correct_fields) take_fields_at_shift(ps, shape, V, shift, walls);
   for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j] + shift[j];
   if (walls) walls->keep_out(ps, {VectorFieldId{ps.find_field("velocity")}, VectorFieldId{ps.find_field("smoothed_velocity")}});
   sim.particles_moved();

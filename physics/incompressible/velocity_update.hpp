@@ -38,20 +38,47 @@ class WallsModule;
 void correct_velocity(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
                       const WallsModule* walls, const Mat3& net_force_directions);
 
+/// The particle shift of move_particles (particle_shift below).
+struct ParticleShiftSettings {
+  double strength = 0.0;       ///< A; 0 = no shift
+  bool wall_images = false;    ///< C near a wall includes the mirror images of the neighbours
+  bool correct_fields = false; ///< the shifted particle takes the fields of its new point
+  /// R of the close-pair term: each neighbour's kernel gradient is weighted by
+  /// 1 + R (W(r) / W(h))^4 (the form of Sun et al. 2017, delta+-SPH), so that a pair closer
+  /// than the spacing is pushed apart harder than the kernel's gradient alone does (it
+  /// vanishes as r -> 0); 0 = off.
+  double pair_repulsion = 0.0;
+  /// A wall particle keeps the part of its shift away from the walls too (only the part
+  /// into them is removed), so that a crowded wall layer can shed particles into the fluid;
+  /// false: only the part along the walls.
+  bool leave_walls = false;
+};
+
 /// Eq. 30-31: sets smoothed_velocity, updates velocity (v-hat) and moves the owned particles,
 /// then keeps them out of the walls. Returns the largest |v^h| (global).
-/// shifting > 0: each particle is also shifted by -A h |v| dt grad C (particle_shift).
+/// shift.strength > 0: each particle is also shifted by -A h |v| dt grad C (particle_shift).
+/// shift.correct_fields: a shifted particle takes the fields at the point it is shifted to,
+/// to first order: v += (grad v) delta, p += grad p . delta (velocity, smoothed velocity and
+/// pressure; the shift is then a re-sampling of the flow, not a transport of momentum).
 double move_particles(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape, double alpha,
-                      double smoothing, bool have_projection, const WallsModule* walls, double shifting = 0.0,
-                      bool shift_wall_images = false);
+                      double smoothing, bool have_projection, const WallsModule* walls,
+                      const ParticleShiftSettings& shift = {});
+
+/// The fields of the owned particles about to be shifted by `shift`, taken at the points
+/// they are shifted to, to first order: v-hat and the smoothed velocity += (grad v^h) delta
+/// with v^h from the coefficients V, the pressure += grad p^h . delta (p^h from the pressure
+/// coefficients; ghosts current). Wall particles get the wall condition again.
+void take_fields_at_shift(ParticleSet& particles, const ShapeFunctionTable& shape, const std::vector<Vec3>& V,
+                          const std::vector<Vec3>& shift, const WallsModule* walls);
 
 /// Fickian particle shift towards a uniform spacing, delta r = -A h |v| dt grad C with the
-/// concentration C = sum_J V_J W(x - x_J) (the idea of Lind et al. 2012, J. Comput. Phys.
-/// 231: 1499-1523; our own implementation): free-surface particles keep only the part
-/// tangent to the surface, wall particles the part along the walls, and a shift is at most
-/// 0.1 h. With `wall_images`, C near a wall includes the mirror images of the neighbours
-/// across it. Returns one shift per owned particle, computed at the current positions.
+/// concentration C = sum_J V_J W(x - x_J) (the idea of Lind
+/// et al. 2012, J. Comput. Phys. 231: 1499-1523; our own implementation): free-surface
+/// particles keep only the part tangent to the surface, wall particles the part along the
+/// walls, and a shift is at most 0.1 h. With `wall_images`, C near a wall includes the
+/// mirror images of the neighbours across it. Returns one shift per owned particle,
+/// computed at the current positions.
 std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& fields, const WallsModule* walls,
-                                 double A, const std::vector<Vec3>& velocity, bool wall_images);
+                                 const ParticleShiftSettings& shift, const std::vector<Vec3>& velocity);
 
 }  // namespace ispg

@@ -102,6 +102,11 @@ void WallsModule::near_faces(const Vec3& x, double reach, std::vector<Vec3>& fac
   for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, reach, faces);
 }
 
+void WallsModule::near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {
+  planes.clear();
+  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_planes(x, reach, planes);
+}
+
 // Both projections take two passes: removing one face's part can create one into another
 // face meeting it at an acute angle (axis-aligned faces settle in one).
 Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {

@@ -69,6 +69,8 @@ class WallsModule : public Module {
 
   /// The fluid-side normals of every wall face nearer than `reach` to x (replaces `faces`).
   void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
+  /// The planes of the same faces (Wall::near_planes; replaces `planes`).
+  void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const;
 
   /// The checkpoint keeps whether the particles' wall flags are a previous classification
   /// (classify's entry hysteresis acts on them): without it the first step after a restart
