@@ -50,14 +50,25 @@ modules:
       right: {type: plane, point: [6, 0, 0], normal: [-1, 0, 0], boundary: free_slip}
   gravity:
     acceleration: [0, 0, -1]
-  # Measured (10 across a, the only resolution that reaches T = 3.1 with these): the
-  # non-incremental pressure (p* = 0), momentum-conserving velocity smoothing 0.5 and the
-  # particle shift A = 3 (incompressible_module.cpp). A = 2 or 4, or 16 and 20 across a,
-  # still blow up between T = 1.4 and 2.5: not yet a robust fix.
+  # The non-incremental pressure (p* = 0), momentum-conserving velocity smoothing 0.5 and a
+  # particle shift A = 5 that gives shifted particles the fields of their new points
+  # (shift_correction), may move wall particles off the walls (shift_leaves_walls) and
+  # pushes close pairs apart (shift_pair_repulsion 1). Whether a run reaches T = 3.1 turns
+  # on round-off (the slab thickness written 0.3 or 0.30000000000000004 decided between
+  # T = 1.08 and 3.1), so the settings were compared over 4 seeds of a 1e-3 h jitter
+  # (benchmarks/dam_break_stability.py, 10 across a): A = 3 without the three options
+  # reached T = 3.1 in 0 of 4 runs (bursts at T = 1.68-2.47: pairs in the left-wall layer
+  # and the corner closed in to 0.3 h; a wall particle's shift was along the wall only and
+  # the kernel's gradient vanishes for close pairs), shift_correction alone 0 of 4
+  # (T = 2.21-2.38), all three 2 of 4 at A = 3 and 2 of 4 at A = 5 (README: the 16-across
+  # runs).
   incompressible:
     pressure_prediction: zero
     velocity_smoothing: 0.5
-    shifting: 3
+    shifting: 5
+    shift_correction: true
+    shift_leaves_walls: true
+    shift_pair_repulsion: 1
   dam_break_reference:
     width: 1.0
     height_ratio: 2.0
