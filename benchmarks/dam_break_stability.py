@@ -8,7 +8,7 @@ T = 3.1 for the same settings. One run is therefore no evidence either way. This
 runs the case at one resolution with its particles jittered by `--jitter` spacings under
 several seeds, for each named setting (`--variant name:key=value,key=value`), and records
 the time each run reached, why it stopped, and the front error against Martin and Moyce at
-the table's times it reached. Results go to benchmarks/results/dam-break-stability-<commit>.txt.
+the table's times it reached. Results go to benchmarks/results/dam-break-stability-<across>-across-<commit>.txt.
 
   python3 benchmarks/dam_break_stability.py --ispg build/bin/ispg --across 10 \\
       --variant base: --variant shift5:modules.incompressible.shifting=5
@@ -74,7 +74,7 @@ def main():
     if dirty:
         commit += "-modified"
     os.makedirs(os.path.join(ROOT, "benchmarks", "results"), exist_ok=True)
-    path = os.path.join(ROOT, "benchmarks", "results", "dam-break-stability-%s.txt" % commit)
+    path = os.path.join(ROOT, "benchmarks", "results", "dam-break-stability-%d-across-%s.txt" % (args.across, commit))
     lines = ["ISPG dam-break stability stress test", "commit %s, machine %s, %d cores" %
              (commit, platform.node(), os.cpu_count()),
              "case tests/verification/dam_break.yaml, %d across a, jitter %g h, seeds 1-%d" %
