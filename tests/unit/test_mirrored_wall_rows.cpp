@@ -10,26 +10,21 @@
 #include <vector>
 
 #include "framework/discretization/discretization.hpp"
-#include "framework/params/case_file.hpp"
-#include "framework/params/validate.hpp"
-#include "framework/run/case_schema.hpp"
 #include "framework/run/simulation.hpp"
 #include "physics/incompressible/laplacian_table.hpp"
 #include "physics/incompressible/mirrored_wall_rows.hpp"
-#include "physics/registry.hpp"
 #include "physics/walls/walls_module.hpp"
+#include "tests/support/case_simulation.hpp"
 
 namespace ispg {
 namespace {
 
-const std::string kCase = std::string(ISPG_SOURCE_DIR) + "/tests/verification/dam_break.yaml";
+const std::string kCase = "tests/verification/dam_break.yaml";
 
 void check_linear_fields(bool quadratic) {
   Communicator comm;
-  auto input = params::read_case_file(kCase);
-  const auto valid = case_valid_parameters(module_registry());
-  params::validate_and_fill(input, valid, {kCase, ISPG_SOURCE_DIR});
-  Simulation sim(input, comm, module_registry());
+  const auto simulation = simulation_of_case(kCase, comm);
+  Simulation& sim = *simulation;
   auto& ps = sim.particles();
   const auto* walls = dynamic_cast<const WallsModule*>(sim.find_module("walls"));
   ASSERT_NE(walls, nullptr);

@@ -9,25 +9,20 @@
 #include <vector>
 
 #include "framework/discretization/discretization.hpp"
-#include "framework/params/case_file.hpp"
-#include "framework/params/validate.hpp"
-#include "framework/run/case_schema.hpp"
 #include "framework/run/simulation.hpp"
 #include "physics/incompressible/flow_fields.hpp"
 #include "physics/incompressible/velocity_update.hpp"
-#include "physics/registry.hpp"
+#include "tests/support/case_simulation.hpp"
 
 namespace ispg {
 namespace {
 
-const std::string kCase = std::string(ISPG_SOURCE_DIR) + "/tests/cases/free_ball.yaml";
+const std::string kCase = "tests/cases/free_ball.yaml";
 
 TEST(ShiftCorrection, AShiftedParticleTakesTheLinearFieldsOfItsNewPoint) {
   Communicator comm;
-  auto input = params::read_case_file(kCase);
-  const auto valid = case_valid_parameters(module_registry());
-  params::validate_and_fill(input, valid, {kCase, ISPG_SOURCE_DIR});
-  Simulation sim(input, comm, module_registry());
+  const auto simulation = simulation_of_case(kCase, comm);
+  Simulation& sim = *simulation;
   auto& ps = sim.particles();
   const FlowFields f = FlowFields::add_to(ps);
 
