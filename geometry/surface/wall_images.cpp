@@ -46,9 +46,18 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
     // The centre of curvature of the section parallel to the wall, in the wall's plane.
     const Vec3 centre = q.closest_point - along / (radial ? lateral_curvature : 1.0);
     const double sign = lateral_curvature < 0 ? -1.0 : 1.0;
+    const double reach_along = 2.0 * std::abs(cot_[w]);  // an image moves along the wall by at most this d
     for (int j : near_[w]) {
       const double d = (liquid_[j] - q.closest_point).dot(n_w);
       if (d < 0) continue;  // a particle pushed behind the wall has no image
+      // Culls (they skip only images outside the support): the image lies d behind the
+      // plane, y is q.signed_distance in front of it; along the wall the image is within
+      // 2 d |cot| of the particle (shear or radial move alike).
+      if (d + q.signed_distance >= support) continue;
+      const Vec3 offset = y - liquid_[j];
+      const Vec3 lateral = offset - offset.dot(n_w) * n_w;
+      const double beyond = support + reach_along * d;
+      if (lateral.squaredNorm() >= beyond * beyond) continue;
       Vec3 image;
       double volume = volume_[j];
       if (radial) {
