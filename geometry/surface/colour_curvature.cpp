@@ -12,6 +12,13 @@
 
 namespace ispg {
 
+namespace {
+// The Newton search for the level set stops moving a point once its step is below this
+// fraction of its support: the level set is then found to round-off (Newton converges
+// quadratically, and most points arrive in three or four of the six iterations).
+constexpr double kNewtonTolerance = 1e-9;
+}  // namespace
+
 ColourCurvature::ColourCurvature(ColourCurvatureSettings s) : settings_(std::move(s)) {
   if (!(settings_.support_radius > 0)) throw InputError("colour curvature: support_radius must be > 0 (a length)");
   if (settings_.averaging_radius < 0) throw InputError("colour curvature: averaging_radius must be >= 0 (0 = off)");
@@ -69,26 +76,32 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   std::vector<double> lateral(total, 0.0), next_lateral(total, 0.0);
   // C and its derivatives at the points y, point i with support radius[i] (one batched
   // neighbour query on the largest radius; the kernel vanishes beyond each point's own).
-  auto colour_at = [&](const std::vector<Vec3>& y, int order) {
+  // Only the points listed in `points` are evaluated (the others keep a zero sample).
+  auto colour_at = [&](const std::vector<Vec3>& y, int order, const std::vector<int>& points) {
     const double reach = *std::max_element(radius.begin(), radius.end());
-    const NeighbourList near = find_neighbours(cells, y.data(), static_cast<int>(y.size()), SearchSupport::sphere(reach));
+    std::vector<Vec3> at(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) at[i] = y[points[i]];
+    const NeighbourList near = find_neighbours(cells, at.data(), static_cast<int>(at.size()), SearchSupport::sphere(reach));
     std::vector<Colour> c(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      const Vec3 support = Vec3::Constant(radius[i]);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const int p = points[i];
+      const Vec3 support = Vec3::Constant(radius[p]);
       for (int k = near.begin(static_cast<int>(i)); k < near.end(static_cast<int>(i)); ++k) {
         const int J = near.neighbours[k];
-        const Vec3 r = y[i] - in.volume_position[J];
-        if (r.squaredNorm() >= radius[i] * radius[i]) continue;
+        const Vec3 r = y[p] - in.volume_position[J];
+        if (r.squaredNorm() >= radius[p] * radius[p]) continue;
         const KernelDerivatives w = kernel_->evaluate(r, support, order);
-        c[i].value += in.volume[J] * w.value;
-        c[i].gradient += in.volume[J] * w.gradient;
-        c[i].hessian += in.volume[J] * w.hessian;
+        c[p].value += in.volume[J] * w.value;
+        c[p].gradient += in.volume[J] * w.gradient;
+        c[p].hessian += in.volume[J] * w.hessian;
       }
       if (!images.empty())
-        images.add_colour(y[i], direction[i], lateral[i], *kernel_, radius[i], order, c[i]);
+        images.add_colour(y[p], direction[p], lateral[p], *kernel_, radius[p], order, c[p]);
     }
     return c;
   };
+  std::vector<int> every_point(total);
+  for (int p = 0; p < total; ++p) every_point[p] = p;
   std::vector<double> kappa(total, 0.0);
   std::vector<char> valid(total, 1);
   std::vector<double> offset(total, 0.0);        // (y - x) . n_out, for step 5
@@ -96,11 +109,15 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   auto level_set_curvature = [&]() {
     // 1. The level set C = 1/2 along each point's colour gradient (Newton steps, each at
     // most a quarter of the support, for points that start far from it).
+    // A point whose step has fallen below kNewtonTolerance of its support is on the level
+    // set to round-off and is not evaluated again, nor is a point found invalid.
     std::vector<Vec3> y = in.position;
     std::fill(valid.begin(), valid.end(), 1);
-    for (int iteration = 0; iteration < 6; ++iteration) {
-      const std::vector<Colour> c = colour_at(y, 1);
-      for (int p = 0; p < total; ++p) {
+    std::vector<int> moving = every_point;
+    for (int iteration = 0; iteration < 6 && !moving.empty(); ++iteration) {
+      const std::vector<Colour> c = colour_at(y, 1, moving);
+      std::vector<int> still_moving;
+      for (int p : moving) {
         const double g2 = c[p].gradient.squaredNorm();
         // A point well outside the level set is a protrusion narrower than the support (a
         // particle running ahead on a wall): its gradient leads back to the neck that joins
@@ -124,10 +141,12 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
         const double limit = 0.25 * radius[p];
         if (step.norm() > limit) step *= limit / step.norm();
         y[p] += step;
+        if (step.norm() > kNewtonTolerance * radius[p]) still_moving.push_back(p);
       }
+      moving.swap(still_moving);
     }
     // 2. kappa = div n_out on the level set.
-    const std::vector<Colour> c = colour_at(y, 2);
+    const std::vector<Colour> c = colour_at(y, 2, every_point);
     for (int p = 0; p < total; ++p) {
       const Vec3& g = c[p].gradient;
       const double gn = g.norm();
