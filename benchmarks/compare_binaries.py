@@ -45,6 +45,9 @@ def main():
     parser.add_argument("--steps", type=int, default=100)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--set", action="append", default=[], help="key=value for both runs")
+    parser.add_argument("--before-commit", help="the commit the reference binary was built from, when the "
+                        "commit it reports is not it (a build not reconfigured since)")
+    parser.add_argument("--after-commit", help="the same for the measured binary")
     args = parser.parse_args()
     times = {"before": [], "after": []}
     last = {}
@@ -55,6 +58,10 @@ def main():
                 seconds, last[label], commits[label] = run(binary, args.case, args.steps,
                                                            os.path.join(scratch, "%s%d" % (label, repeat)), args.set)
                 times[label].append(seconds)
+    if args.before_commit:
+        commits["before"] = args.before_commit
+    if args.after_commit:
+        commits["after"] = args.after_commit
     keys = list(times["before"][0].keys())
     median = {label: {k: statistics.median(t[k] for t in times[label]) for k in keys} for label in times}
     differences = [abs(last["after"][k] - v) / max(abs(v), 1e-300) for k, v in last["before"].items()
