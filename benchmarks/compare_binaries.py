@@ -64,8 +64,8 @@ def main():
         commits["after"] = args.after_commit
     keys = list(times["before"][0].keys())
     median = {label: {k: statistics.median(t[k] for t in times[label]) for k in keys} for label in times}
-    differences = [abs(last["after"][k] - v) / max(abs(v), 1e-300) for k, v in last["before"].items()
-                   if k in last["after"] and v != 0]
+    differences = sorted((abs(last["after"][k] - v) / abs(v), k) for k, v in last["before"].items()
+                         if k in last["after"] and v != 0)
     lines = ["ISPG: run time of two builds on one case (median of %d alternating runs)" % args.repeats,
              "case %s, %d steps%s" % (os.path.relpath(os.path.abspath(args.case), ROOT), args.steps,
                                       (", " + " ".join(args.set)) if args.set else ""),
@@ -76,7 +76,8 @@ def main():
     for k in keys:
         b, a = median["before"][k], median["after"][k]
         lines.append("%-22s %10.2f %10.2f %8s" % (k, b, a, "%.3f" % (a / b) if b > 0 else "-"))
-    lines += ["", "largest relative difference of the last history row: %.2e" % max(differences, default=0.0)]
+    lines += ["", "largest relative differences of the last history row: " +
+              ", ".join("%s %.1e" % (k, d) for d, k in differences[::-1][:4])]
     text = "\n".join(lines) + "\n"
     print(text, end="")
     name = os.path.splitext(os.path.basename(args.case))[0]
