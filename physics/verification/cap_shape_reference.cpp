@@ -31,6 +31,7 @@ Teuchos::ParameterList CapShapeReference::valid_parameters() {
            "Support of the colour function whose level set is the measured surface (as sphere_shape_reference)", 1.0,
            16.0);
   add_integer(v, "directions", 400, "Rays over the upper half space along which the surface is found", 20, 100000);
+  SampledMetrics::declare(v);
   return v;
 }
 
@@ -38,6 +39,7 @@ CapShapeReference::CapShapeReference(const Teuchos::ParameterList& p, Simulation
     : wall_name_(p.get<std::string>("wall")),
       colour_support_(p.get<double>("colour_support")),
       directions_(p.get<int>("directions")),
+      sampled_(p),
       kernel_(make_kernel("wendland_c2")) {}
 
 CapShapeReference::~CapShapeReference() = default;
@@ -73,6 +75,11 @@ std::pair<Vec3, double> fit_sphere(const std::vector<Vec3>& x) {
 }  // namespace
 
 void CapShapeReference::add_metrics(const Simulation& sim, Metrics& m) const {
+  // Measured every step, the shape cost 17% of tutorial 01's run.
+  sampled_.add(sim.step(), m, [&](Metrics& now) { measure(sim, now); });
+}
+
+void CapShapeReference::measure(const Simulation& sim, Metrics& m) const {
   const auto& ps = sim.particles();
   const int n = ps.num_owned();
   if (n == 0 || wall_ == nullptr) return;

@@ -17,7 +17,7 @@
 //  - base radius r_b: the fitted sphere's circle on the wall; width: 2 r_b up to 90
 //    degrees, above it the largest horizontal extent of the crossings about the axis;
 //  - contact angle from the shape, tan(theta / 2) = h / r_b (h the measured height).
-// Metrics (history.csv every step, summary.json at the end): cap_height, cap_width,
+// Metrics (history.csv, measured every `every_steps` steps, and summary.json at the end): cap_height, cap_width,
 // cap_base_radius, cap_contact_angle (degrees), the relative errors cap_height_error and
 // cap_width_error against the cap of the particles' volume, and cap_sphere_rms, the fit's
 // rms residual over its radius (how spherical the drop is).
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "framework/modules/module.hpp"
+#include "physics/verification/sampled_metrics.hpp"
 
 namespace ispg {
 
@@ -48,9 +49,13 @@ class CapShapeReference : public Module {
   void add_metrics(const Simulation& sim, Metrics& metrics) const override;
 
  private:
+  /// The shape's metrics now (what add_metrics repeats between measurements).
+  void measure(const Simulation& sim, Metrics& metrics) const;
+
   std::string wall_name_;
   double colour_support_;
   int directions_;
+  mutable SampledMetrics sampled_;  ///< every_steps
   const Wall* wall_ = nullptr;
   double contact_angle_ = 0.0;  ///< the wall's, radians
   std::unique_ptr<Kernel> kernel_;

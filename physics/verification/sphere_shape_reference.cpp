@@ -24,13 +24,15 @@ Teuchos::ParameterList SphereShapeReference::valid_parameters() {
            1.0, 16.0);
   add_integer(v, "directions", 200, "Directions from the centroid along which the surface radius is found", 6,
               100000);
+  SampledMetrics::declare(v);
   return v;
 }
 
 SphereShapeReference::SphereShapeReference(const Teuchos::ParameterList& p, Simulation&)
     : colour_support_(p.get<double>("colour_support")),
       directions_(p.get<int>("directions")),
-      kernel_(make_kernel("wendland_c2")) {}
+      kernel_(make_kernel("wendland_c2")),
+      sampled_(p) {}
 
 SphereShapeReference::~SphereShapeReference() = default;
 
@@ -41,6 +43,10 @@ void SphereShapeReference::initialise(Simulation& sim) {
 }
 
 void SphereShapeReference::add_metrics(const Simulation& sim, Metrics& m) const {
+  sampled_.add(sim.step(), m, [&](Metrics& now) { measure(sim, now); });
+}
+
+void SphereShapeReference::measure(const Simulation& sim, Metrics& m) const {
   const auto& ps = sim.particles();
   const int n = ps.num_owned();
   if (n == 0) return;

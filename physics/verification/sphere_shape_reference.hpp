@@ -5,7 +5,7 @@
 // kernel (unit integral) with support a = colour_support spacings. Its radius r(d) about
 // the centroid is found along `directions` directions of a Fibonacci sphere
 // (level_set_rays.hpp: brackets half a spacing wide, false position within them).
-// Metrics (history.csv every step, summary.json at the end):
+// Metrics (history.csv, measured every `every_steps` steps, and summary.json at the end):
 //   surface_radius_spread   (max r - min r) / R, R the radius of a sphere of the volume
 //   surface_radius_mean     mean r / R
 // Why a level set and not the particles: the particle centres of a lattice ball stand a
@@ -23,6 +23,7 @@
 
 #include "framework/core/types.hpp"
 #include "framework/modules/module.hpp"
+#include "physics/verification/sampled_metrics.hpp"
 
 namespace ispg {
 
@@ -41,12 +42,16 @@ class SphereShapeReference : public Module {
   void add_metrics(const Simulation& sim, Metrics& metrics) const override;
 
  private:
+  /// The shape's metrics now (what add_metrics repeats between measurements).
+  void measure(const Simulation& sim, Metrics& metrics) const;
+
   double colour_support_;
   int directions_;
   std::unique_ptr<Kernel> kernel_;
   /// The rays from the centroid; they keep the last radii to bracket the next crossings
   /// (a cache: the result does not depend on it beyond the root finder's tolerance).
   mutable std::unique_ptr<LevelSetRays> rays_;
+  mutable SampledMetrics sampled_;  ///< every_steps
 };
 
 }  // namespace ispg
