@@ -14,7 +14,6 @@ the table's times it reached. Results go to benchmarks/results/dam-break-stabili
       --variant base: --variant shift5:modules.incompressible.shifting=5
 """
 import argparse
-import csv
 import os
 import platform
 import subprocess
@@ -24,35 +23,25 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = os.path.join(ROOT, "tests", "verification", "dam_break.yaml")
 sys.path.insert(0, os.path.join(ROOT, "tests", "verification"))
-from martin_moyce import FRONT_TABLE  # noqa: E402
+from dam_break_common import FRONT_TABLE, compare, read_history, resolution_overrides  # noqa: E402
 
 END_T = 3.1
 
 
 def run_one(ispg, out, across, jitter, seed, settings):
-    h = 1.0 / across
-    thickness = 3 * h
-    cmd = [ispg, "run", CASE, "--output", out, "--progress", "none",
-           "--set", "scene.blocks.column.spacing=%r" % h,
-           "--set", "scene.blocks.column.max=[1.0,%.17g,2.0]" % thickness,
-           "--set", "scene.domain.max=[7,%.17g,3]" % thickness,
-           "--set", "time.max_dt=%r" % (0.2 * h),
-           "--set", "scene.blocks.column.jitter=%r" % jitter,
-           "--set", "scene.blocks.column.seed=%d" % seed]
+    cmd = [ispg, "run", CASE, "--output", out, "--progress", "none"]
+    overrides = dict(resolution_overrides(across))
+    overrides["scene.blocks.column.jitter"] = jitter
+    overrides["scene.blocks.column.seed"] = seed
+    for key, value in overrides.items():
+        cmd += ["--set", "%s=%s" % (key, value)]
     for kv in settings:
         cmd += ["--set", kv]
     done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    with open(os.path.join(out, "history.csv")) as f:
-        rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    rows = read_history(os.path.join(out, "history.csv"))
     reason = "end" if done.returncode == 0 else (
         "burst" if "max_courant" in done.stdout else "pressure solve" if "Belos" in done.stdout else "error")
-    errors = []
-    for t, z in FRONT_TABLE:
-        for a, b in zip(rows, rows[1:]):
-            if a["time_front"] <= t <= b["time_front"]:
-                w = (t - a["time_front"]) / (b["time_front"] - a["time_front"])
-                errors.append((a["front_position"] + w * (b["front_position"] - a["front_position"])) / z - 1)
-                break
+    errors = [e["relative_error"] for e in compare(rows, "time_front", "front_position", FRONT_TABLE, float("inf"))]
     return rows[-1]["time_front"], reason, errors
 
 

@@ -25,13 +25,6 @@ WallPointQuery BoxWall::query(const Vec3& x) const {
   return {face.inner_distance, closest, -face.outward_normal()};
 }
 
-void BoxWall::near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals) const {
-  for (int axis = 0; axis < 3; ++axis) {
-    if (x[axis] - lower_[axis] < reach) normals.push_back(Vec3::Unit(axis));
-    if (upper_[axis] - x[axis] < reach) normals.push_back(-Vec3::Unit(axis));
-  }
-}
-
 void BoxWall::near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {
   for (int axis = 0; axis < 3; ++axis) {
     if (x[axis] - lower_[axis] < reach) {

@@ -23,8 +23,6 @@ class BoxWall final : public Wall {
 
   WallPointQuery query(const Vec3& x) const override;
   /// Every face whose plane is nearer than reach (all three at a corner).
-  void near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals) const override;
-  /// The planes of those faces.
   void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const override;
   BoundingBox bounding_box() const override { return {lower_, upper_}; }
 

@@ -26,6 +26,9 @@ struct WallPointQuery {
 struct WallPlane {
   Vec3 point;
   Vec3 normal;
+
+  /// The mirror image of x across the plane.
+  Vec3 reflect(const Vec3& x) const { return x - 2 * (x - point).dot(normal) * normal; }
 };
 
 class Wall {
@@ -45,17 +48,12 @@ class Wall {
   /// (a plane), so a caller can cull walls that are far from a region.
   virtual BoundingBox bounding_box() const = 0;
 
-  /// The fluid-side unit normals of the pieces of the wall surface that lie nearer than
-  /// `reach` to x, appended to `normals`: the nearest piece only, unless a wall has
-  /// several faces that meet near x (a box's edges and corners), which then all count.
-  virtual void near_faces(const Vec3& x, double reach, std::vector<Vec3>& normals) const {
-    const WallPointQuery q = query(x);
-    if (q.signed_distance < reach) normals.push_back(q.normal);
-  }
-
-  /// The tangent planes of the same pieces (near_faces), appended to `planes`: exact for
-  /// plane faces, first order for a curved surface (the default: the tangent plane at the
-  /// closest point). Mirror images of particles are reflected across them.
+  /// The pieces of the wall surface that lie nearer than `reach` to x, as planes appended
+  /// to `planes`: the nearest piece only, unless a wall has several faces that meet near x
+  /// (a box's edges and corners), which then all count. Exact for plane faces, first order
+  /// for a curved surface (the default: the tangent plane at the closest point). Their
+  /// normals are the faces the wall conditions act along; mirror images are reflected
+  /// across them.
   virtual void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {
     const WallPointQuery q = query(x);
     if (q.signed_distance < reach) planes.push_back({q.closest_point, q.normal});

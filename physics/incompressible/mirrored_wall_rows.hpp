@@ -20,7 +20,7 @@
 //    particle I itself, as in its Eq. 26 row (a linear field exactly). Each node's own v*
 //    is not the wall's (in the dam break a node three spacings up moves towards the floor
 //    with the flow): with it the dam break (10 across a, A = 3) stopped at T = 1.20 against
-//    1.99, its interior density rising to 1.05, and tutorial 01 at 60 degrees burst at
+//    1.99, its interior density rising to 1.06 (1.01), and tutorial 01 at 60 degrees burst at
 //    t = 3.3 ms;
 //  - v*' = v*_J + 2 sum n n^T (v*_I - v*_J): the tangential part continued evenly (free
 //    slip), the normal part oddly about the wall particle's own n . v*_I, the wall value

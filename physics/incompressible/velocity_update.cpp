@@ -144,7 +144,7 @@ std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, con
         for (int k = list.begin(j); k < list.end(j); ++k) {
           const LocalIndex I = list.neighbours[k];
           const Vec3& x = ps.position()[I];
-          const Vec3 image = x - 2 * (x - q.closest_point).dot(q.normal) * q.normal;
+          const Vec3 image = WallPlane{q.closest_point, q.normal}.reflect(x);
           const Vec3 r = ps.position()[j] - image;
           const Vec3 a = 0.5 * (support[j] + support[I]);
           if (!kernel.in_support(r, a)) continue;

@@ -98,8 +98,10 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
 }
 
 void WallsModule::near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const {
+  std::vector<WallPlane> planes;
+  near_planes(x, reach, planes);
   faces.clear();
-  for (std::size_t i = 0; i < walls_.size(); ++i) walls_.wall(i).near_faces(x, reach, faces);
+  for (const WallPlane& plane : planes) faces.push_back(plane.normal);
 }
 
 void WallsModule::near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const {

@@ -67,10 +67,10 @@ class WallsModule : public Module {
   /// (contact_distance * h) of x, towards and away from it: the part along the walls.
   Vec3 tangential_part(const Vec3& x, double h, Vec3 v) const;
 
-  /// The fluid-side normals of every wall face nearer than `reach` to x (replaces `faces`).
-  void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
-  /// The planes of the same faces (Wall::near_planes; replaces `planes`).
+  /// The planes of every wall face nearer than `reach` to x (Wall::near_planes; replaces `planes`).
   void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const;
+  /// Their fluid-side normals (replaces `faces`).
+  void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
 
   /// The checkpoint keeps whether the particles' wall flags are a previous classification
   /// (classify's entry hysteresis acts on them): without it the first step after a restart

@@ -7,7 +7,6 @@ The module dam_break_reference measures Z and H every step (history.csv; its hea
 how); this driver interpolates that history linearly at the tables' times.
 """
 import contextlib
-import csv
 import io
 import os
 import re
@@ -15,53 +14,20 @@ import sys
 import time
 
 from verification_lib import Checks, arguments, finish, run, run_record
-from martin_moyce import FRONT_TABLE, HEIGHT_TABLE
+from dam_break_common import FRONT_TABLE, HEIGHT_TABLE, MAX_DT_PER_SPACING, compare, read_history, resolution_overrides
 
 FRONT_T_MAX = 3.0
 HEIGHT_TAU_MAX = 2.0
 LIMIT = 0.05
-LAYERS_ACROSS_SLAB = 3  # thin periodic direction y
 END_T = 3.1 - 1e-9  # the case's end_time is T = 3.1
-MAX_DT_PER_SPACING = 0.2  # max_dt = 0.2 h sqrt(a/g): below the CFL step 0.5 h / 2 sqrt(g a) late in the run
-
-
-def interpolate(history, time_column, value_column, when):
-    """The history's value at scaled time `when` (linear between the rows around it)."""
-    for before, after in zip(history, history[1:]):
-        t0, t1 = before[time_column], after[time_column]
-        if t0 <= when <= t1:
-            w = (when - t0) / (t1 - t0) if t1 > t0 else 0.0
-            return before[value_column] + w * (after[value_column] - before[value_column])
-    raise SystemExit("history does not reach %s = %g (ends at %g)" % (time_column, when, history[-1][time_column]))
-
-
-def compare(history, time_column, value_column, table, until):
-    rows = []
-    for when, ref in table:
-        if when > until or when > history[-1][time_column]:
-            continue  # beyond the limit, or beyond the end of a failed run
-        sim = interpolate(history, time_column, value_column, when)
-        rows.append({"time": when, "simulated": sim, "reference": ref, "relative_error": (sim - ref) / ref})
-    return rows
-
-
-def read_history(path):
-    with open(path) as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
 
 
 def run_case(args, n):
     """One resolution. A run the solver stops (an ispg::Error, e.g. a singular MLS moment
     matrix) is kept: its history up to the failure is compared and the error recorded."""
     h = 1.0 / n
-    thickness = LAYERS_ACROSS_SLAB * h
     label = "n%d" % n
-    overrides = {
-        "scene.blocks.column.spacing": h,
-        "scene.blocks.column.max": "[1.0,%.17g,2.0]" % thickness,
-        "scene.domain.max": "[7,%.17g,3]" % thickness,
-        "time.max_dt": MAX_DT_PER_SPACING * h,
-    }
+    overrides = resolution_overrides(n)
     log = io.StringIO()
     started = time.time()
     try:
