@@ -110,6 +110,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "A free-surface particle stays one while a cone this much narrower than cone_half_angle is empty "
            "(incompressible_module.cpp: classify); 0 = no hysteresis",
            0.0, 45.0);
+  add_boolean(s, "sheet_on_wall", true,
+           "A wall particle whose cone along the wall's normal is empty (a sheet one particle thick on the "
+           "wall, gas above it) gets a free-surface (Dirichlet) row (incompressible_module.cpp: classify says "
+           "why)");
   return v;
 }
 
@@ -127,6 +131,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
+      sheet_on_wall_(p.sublist("free_surface").get<bool>("sheet_on_wall")),
       filled_threshold_(p.sublist("free_surface").get<double>("filled_threshold")),
       fields_(FlowFields::add_to(sim.particles())),
       remove_net_force_(p.get<bool>("remove_net_pressure_force")),
@@ -296,6 +301,23 @@ void IncompressibleModule::classify(Simulation& sim) {
           free = cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach,
                                (along + up).normalized(), surface_params_.cone_half_angle_degrees);
           if (free) surface_normal = outward.normalized();
+        }
+      }
+      if (!free && sheet_on_wall_) {
+        // A sheet one particle thick lying on the wall: its neighbours are all beside it
+        // along the wall, so the centroid offset vanishes, and the thin-sheet test of the
+        // detector picks the sheet's normal with an arbitrary sign, which the test above
+        // removes when it points into the wall. With nothing above it, the particle's
+        // Neumann row (Eq. 26) ties it only to the other wall particles of the sheet: a
+        // cluster of Neumann rows held by a few particles above it. Measured on the dam
+        // break (10 across a, seed 1, steps 72-76): the surge had thinned to one layer on
+        // the floor with a few particles over it; its particles took p = +4.8 to -17 where
+        // the surface had 0, moved at 1.6 across the slab, and the run burst at T = 1.79.
+        // The gas is along the wall's own normal: an empty cone there makes a free surface.
+        const Vec3 up = ps.vector(walls_->wall_normal_field())[p];
+        if (cone_is_empty(ps.position(), sim.discretization().neighbours(), p, reach, up, cone)) {
+          free = true;
+          surface_normal = up;
         }
       }
     }

@@ -83,6 +83,7 @@ class IncompressibleModule : public Module {
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;
   double cone_hysteresis_;  ///< degrees (classify() says why)
+  bool sheet_on_wall_;      ///< free_surface.sheet_on_wall
   double filled_threshold_;  ///< free_surface.filled_threshold (0: off)
   /// A surface particle leaves the surface once its filled fraction is this much above the threshold.
   static constexpr double kFilledHysteresis = 0.03;

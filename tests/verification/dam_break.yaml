@@ -71,7 +71,8 @@ modules:
   # surface, wall, interior): a toe particle that takes an interior row for one step gets
   # p = -10 where its neighbours have 0 to 0.4, and the kick grows. Variants that did not
   # change the odds (T reached by seeds 1-4; b burst, s failed pressure solve; the case:
-  # 1.79b 3.1 3.1 2.00b):
+  # 1.79b 3.1 3.1 2.00b before free_surface.sheet_on_wall, 1.98b 3.1 3.1 2.00b with it:
+  # seed 1 burst where the surge had thinned to one layer on the floor, now later):
   #    time.max_dt 0.01 (half)                        3.1 3.1 3.1 1.80s
   #    time.max_dt 0.005 (a quarter)                  3.1 2.72s 3.1 3.05s
   #    free_surface.filled_threshold 0.85             1.88s 2.86b 2.04b 2.18s
