@@ -81,10 +81,15 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "particles' kernel number density relative to the starting lattice's (relative_density.hpp says why), so "
            "a fraction beta of the density error is removed per step; 0 = none (the paper's Eq. 24)",
            0.0, 1.0);
-  add_choice(v, "wall_rows", "neumann", {"neumann", "mirror_continuity"},
+  add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
              "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
-             "velocity); mirror_continuity = the interior row of Eq. 24 on the support completed by the mirror "
+             "velocity); neumann_difference = Eq. 26 with the normal derivative taken as the difference of phi "
+             "between the particle and the point wall_row_offset spacings into the fluid (pressure_poisson.hpp "
+             "says why); mirror_continuity = the interior row of Eq. 24 on the support completed by the mirror "
              "images of the neighbours across the wall planes (mirrored_wall_rows.hpp says why)");
+  add_real(v, "wall_row_offset", 1.0, "spacing",
+           "delta of wall_rows: neumann_difference, the distance along the wall's normal of the inner point", 0.25,
+           2.0);
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -141,8 +146,8 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
                   p.get<std::string>("viscous_form") == "weak_stress"),
       rotational_(p.get<bool>("rotational_correction")),
       pressure_(p.get<std::string>("pressure_solver"), p.get<bool>("moving_configuration_divergence"),
-                p.get<bool>("rotational_correction"),
-                p.get<std::string>("pressure_prediction") == "previous") {
+                p.get<bool>("rotational_correction"), p.get<std::string>("pressure_prediction") == "previous",
+                p.get<std::string>("wall_rows") == "neumann_difference" ? p.get<double>("wall_row_offset") : 0.0) {
   const auto& s = p.sublist("free_surface");
   surface_params_.offset_threshold = s.get<double>("offset_threshold");
   surface_params_.cone_half_angle_degrees = s.get<double>("cone_half_angle");
@@ -278,8 +283,11 @@ void IncompressibleModule::classify(Simulation& sim) {
     // edge, 90 degrees), second-layer particles over a gap in the first layer were taken
     // for surface with normals into the pad, got curvatures near 0 and drove a circulation
     // that never settled. A normal along the wall (the surface above a contact line) needs
-    // no second test.
-    if (walls_ && free && !(flags[p] & kWallContact) &&
+    // no second test. Nor does a particle without a normal (one with fewer neighbours than
+    // the detector's min_neighbours, a splash): measured on the dam break (10 across a,
+    // T = 2.70), one such particle near the floor lost its row this way, took an interior
+    // row on two nodes whose Laplacian was zero, and the pressure solve met a NaN.
+    if (walls_ && free && !(flags[p] & kWallContact) && surface.normal[p].squaredNorm() > 0 &&
         walls_->free_part(ps.position()[p], reach, surface.normal[p]).norm() < 1 - kIntoWallTolerance)
       free = contact_line(surface.normal[p]);
     if (walls_ && (flags[p] & kWallContact)) {

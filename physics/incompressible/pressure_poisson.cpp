@@ -1,12 +1,17 @@
 #include "physics/incompressible/pressure_poisson.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 
+#include "framework/core/error.hpp"
 #include "framework/discretization/collocation_rows.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/linalg/linear_solver.hpp"
+#include "framework/parallel/collective_error.hpp"
 #include "framework/run/simulation.hpp"
+#include "framework/shape/mls_shape_functions.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
 #include "physics/incompressible/mirrored_wall_rows.hpp"
 #include "physics/walls/walls_module.hpp"
@@ -69,10 +74,50 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
     pattern_version_ = disc.pattern_version();
   }
   const auto& wall_normal = walls ? ps.vector(walls->wall_normal_field()) : V;  // unused without walls
+  // The difference form of Eq. 26 (header): the shape functions at x_I + delta h_I n_w.
+  ShapeFunctionTable inward;
+  std::vector<int> inward_row(n, -1);
+  if (wall_row_offset_ > 0 && walls) {
+    std::vector<Vec3> points;
+    std::vector<GlobalId> ids;
+    NeighbourList rows;
+    for (int p = 0; p < n; ++p) {
+      if (kind[p] != RowKind::wall) continue;
+      inward_row[p] = static_cast<int>(points.size());
+      points.push_back(ps.position()[p] + wall_row_offset_ * h[p] * wall_normal[p]);
+      ids.push_back(ps.global_id()[p]);
+      rows.neighbours.insert(rows.neighbours.end(), lap.nodes.begin() + lap.begin(p), lap.nodes.begin() + lap.end(p));
+      rows.offsets.push_back(static_cast<int>(rows.neighbours.size()));
+    }
+    MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Linear, 0));
+    std::string failure;  // collective check: see Discretization::shape_functions
+    try {
+      mls.compute(ps.position(), disc.node_support(Basis::Linear), points, rows, inward, &ids);
+    } catch (const Error& e) {
+      failure = e.what();
+    }
+    throw_if_any_rank(failure, sim.comm());
+    // A guard: a point with no node in its support (above a lone wall particle, in the
+    // gas) has no values that sum to one; its row keeps the gradient form.
+    for (int p = 0; p < n; ++p) {
+      if (inward_row[p] < 0) continue;
+      const int q = inward_row[p];
+      double sum = 0;
+      bool finite = true;
+      for (int k = inward.begin(q); k < inward.end(q); ++k) {
+        finite = finite && std::isfinite(inward.value[k]);
+        sum += inward.value[k];
+      }
+      if (!finite || std::abs(sum - 1) > 1e-6) inward_row[p] = -1;
+    }
+  }
   fill_collocation_matrix(*matrix_, ps, lap, [&](int p, int k) {
     switch (kind[p]) {
       case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
-      case RowKind::wall: return h[p] * wall_normal[p].dot(lap.gradient[k]);
+      case RowKind::wall:
+        if (inward_row[p] >= 0)  // the candidate lists are the same, entry for entry
+          return (inward.value[inward.begin(inward_row[p]) + (k - lap.begin(p))] - lap.value[k]) / wall_row_offset_;
+        return h[p] * wall_normal[p].dot(lap.gradient[k]);
       case RowKind::mirrored_wall: return h[p] * h[p] * mirrored->laplacian(k);
       case RowKind::dirichlet: return lap.value[k];
       case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;

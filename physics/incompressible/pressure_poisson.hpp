@@ -14,6 +14,23 @@
 // moving_configuration_divergence (default on) the interior rows use
 //   (dt / rho) lap phi^h = div v*^h - dt tr(L* L*),   L* = grad v*^h.
 //
+// The wall rows' form is pluggable (the module's wall_rows). The paper's Eq. 26 takes
+// n_w . grad phi^h at x_I from the gradients of the shape functions. Their coefficient of
+// phi_I itself is small (a particle's own shape function is near its peak at x_I), so the
+// wall rows of a wall layer are nearly dependent on each other: measured on the dam break
+// (10 across a, seed 8), the pressure matrix's smallest singular value fell from 1.3e-2 to
+// 9.6e-5 in one step (condition 1.5e3 to 1.6e5), its near-null vector a checkerboard on the
+// left-wall particles, and with a calm right-hand side (|b| <= 0.45) the solve put
+// p = -9 to +8 into the column's corner, which burst two steps later. The difference form
+// (wall_rows: neumann_difference, the default) takes the normal derivative over a
+// distance delta = wall_row_offset h_I into the fluid instead:
+//   (phi^h(x_I + delta h_I n_w) - phi^h(x_I)) / delta = h_I (rho / dt) n_w . v*^h(x_I)
+// exact for linear phi, like the gradient form (both are first order for curved phi), and
+// the row's own coefficient is N_I(x_I) - N_I(x_I + delta h n_w), of order one. Measured
+// on the dam break at 10 across a, jittered seeds 1-8: all eight reached T = 3.1, against
+// 3 of 8 with the gradient form (benchmarks/dam_break_stability.py); the hydrostatic column
+// and the channel flow are unchanged (exact, and 0.195% at 20 gaps).
+//
 // Eq. 26 has a zero right-hand side because the paper's v* already satisfies the wall
 // condition; here v* keeps its normal component (velocity_prediction.hpp says why), and
 // the right-hand side is what v^{n+1} . n_w = 0 and Eq. 7 give (the two agree when
@@ -70,11 +87,15 @@ struct PressureStepReport {
 
 class PressurePoisson {
  public:
-  PressurePoisson(std::string solver_name, bool moving_configuration, bool rotational, bool incremental)
+  /// wall_row_offset > 0: the wall rows take the difference form of Eq. 26 (header) over
+  /// that many spacings; 0: the gradient form.
+  PressurePoisson(std::string solver_name, bool moving_configuration, bool rotational, bool incremental,
+                  double wall_row_offset = 0.0)
       : solver_name_(std::move(solver_name)),
         moving_configuration_(moving_configuration),
         rotational_(rotational),
-        incremental_(incremental) {}
+        incremental_(incremental),
+        wall_row_offset_(wall_row_offset) {}
   ~PressurePoisson();
 
   /// Solves for phi (field fields.phi, owned and ghosts) with v* = fields.velocity_coefficient
@@ -92,6 +113,7 @@ class PressurePoisson {
   bool moving_configuration_;
   bool rotational_;  ///< the -mu div v* terms of Eq. 25 and 27
   bool incremental_;
+  double wall_row_offset_;  ///< delta of the difference form of Eq. 26, in spacings; 0: the gradient form
   std::unique_ptr<DistributedMatrix> matrix_;
   long pattern_version_ = -1;
 };

@@ -25,7 +25,7 @@ option(ISPG_RUN_PENDING_VERIFICATION "Enable the verification tests the solver d
 ispg_verification(hydrostatic)
 ispg_verification(poiseuille)
 ispg_verification(taylor_green)
-ispg_verification_pending(dam_break)     # front 8-15% ahead of the table; runs end early by chance
+ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
 ispg_verification_pending(oscillating_drop)  # period within 0.3%; the decay time 14% short of Lamb's

@@ -62,17 +62,16 @@ modules:
   # the kernel's gradient vanishes for close pairs), shift_correction alone 0 of 4
   # (T = 2.21-2.38), all three 2 of 4 at A = 3 and 2 of 4 at A = 5 (README: the 16-across
   # runs).
-  # How the bursts start (10 across, seeds 1 and 4 at commit 22773c9): at the surge's toe,
-  # by then two particle layers thick. Over tens of steps before the burst (seed 2 at a
-  # quarter of max_dt, steps 318-336) the toe's velocity divergence reads -20 to -30 while
-  # its spacing does not shrink, a surface particle 0.8 spacings above the floor moves
-  # down at 2.3 (the toe moves along the floor at 2.0), and the toe's particles change
-  # rows from step to step (free
-  # surface, wall, interior): a toe particle that takes an interior row for one step gets
-  # p = -10 where its neighbours have 0 to 0.4, and the kick grows. Variants that did not
-  # change the odds (T reached by seeds 1-4; b burst, s failed pressure solve; the case:
-  # 1.79b 3.1 3.1 2.00b before free_surface.sheet_on_wall, 1.98b 3.1 3.1 2.00b with it:
-  # seed 1 burst where the surge had thinned to one layer on the floor, now later):
+  # The bursts came from the wall rows of the pressure equation (pressure_poisson.hpp):
+  # with the paper's gradient form of Eq. 26 the rows of a wall layer are nearly
+  # dependent, and a step whose matrix came close to singular (seed 8: smallest singular
+  # value 1.3e-2 to 9.6e-5 in one step, its vector a checkerboard on the left-wall
+  # particles) put p = -9 to +8 into a calm corner. With the difference form (the
+  # module's default wall_rows) all runs reach T = 3.1: 8 of 8 seeds at 10 across a,
+  # against 3 of 8 (benchmarks/results/dam-break-stability-10-across-180a84a46152-modified.txt),
+  # and the driver's unjittered runs at 16 and 20 across. What did not change the odds with
+  # the gradient form (T reached by seeds 1-4; b burst, s failed pressure solve; the case
+  # then: 1.79b 3.1 3.1 2.00b, and 1.98b 3.1 3.1 2.00b with free_surface.sheet_on_wall):
   #    time.max_dt 0.01 (half)                        3.1 3.1 3.1 1.80s
   #    time.max_dt 0.005 (a quarter)                  3.1 2.72s 3.1 3.05s
   #    free_surface.filled_threshold 0.85             1.88s 2.86b 2.04b 2.18s
@@ -80,8 +79,9 @@ modules:
   #    walls contact_distance 1.0, entry 0.9          2.47b 3.1 1.77s 3.1
   #    walls contact_distance 0.6, entry 0.5          2.87b 3.1 2.16b 2.61s
   #    pressure floored at 0 off the free surface     1.78b 3.1 2.14s 2.08s  (tried, not kept)
-  # so it is not a time-step instability, and neither the rows' classification
-  # thresholds nor the suction under the toe alone decide it.
+  #    wall_rows mirror_continuity                    0 of 8 (T = 1.37-2.03)
+  #    colliding close pairs (MPS-style, momentum-conserving, restitution 0.2, within
+  #    0.6/0.7/0.8/0.9/1.0 spacings)                  4/2/5/4/3 of 8 against 3 of 8 (tried, not kept)
   incompressible:
     pressure_prediction: zero
     velocity_smoothing: 0.5
@@ -93,5 +93,9 @@ modules:
     width: 1.0
     height_ratio: 2.0
     floor_length: 6.0
+    # The floor layer under the column packs into staggered rows (16 across a, T = 0.84:
+    # floor particles 2.3 spacings apart with the next row 0.8 spacings up between them),
+    # and a walk that bridges one empty bin only read the front at 0.65 a for three steps.
+    max_gap: 2
 output:
   interval: 0.25

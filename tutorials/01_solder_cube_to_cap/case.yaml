@@ -56,6 +56,13 @@ modules:
     # enclosing 7.5% more than the particles' volume. 0.05 removes 5% of the density error
     # per step (README: Wall adhesion has the runs at 0, 0.02 and 0.05).
     density_relaxation: 0.05
+    # The paper's gradient form of the pad's pressure rows (Eq. 26). The difference form,
+    # the module's default (pressure_poisson.hpp), measured at 60 degrees: height, width,
+    # angle, level-set volume +0.51%, +2.52%, 59.03, +1.61% (offset 1 spacing), +0.22%,
+    # +1.92%, 59.17, +1.28% (0.75), +1.00%, +1.49%, 59.76, +1.11% (0.5), against +0.51%,
+    # +0.71%, 59.90, +0.49% with this form; at 120 degrees +1.71%, +0.68%, 120.95 against
+    # +1.74%, +0.61%, 120.97.
+    wall_rows: neumann
     free_surface:
       filled_threshold: 0.85
   surface_tension:
