@@ -168,19 +168,17 @@ const ShapeFunctionTable& Discretization::shape_functions(const ParticleSet& ps,
   auto& table = tables_[static_cast<int>(basis) * 10 + order];
   // A degenerate neighbourhood is found by one rank; every rank takes part in the check so
   // that none is left waiting in the next collective call (all throw the same message).
-  std::string failure;
-  try {
-    std::vector<Vec3> planes;
-    if (reduced_basis_normals_ >= 0 && reduced_basis_fallback_) {
-      const auto& normal = ps.vector(VectorFieldId{reduced_basis_normals_});
-      planes.assign(normal.begin(), normal.begin() + n);
-    }
-    mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids,
-                planes.empty() ? nullptr : &planes);
-  } catch (const Error& e) {
-    failure = e.what();
-  }
-  throw_if_any_rank(failure, comm_);
+  run_on_every_rank(
+      [&] {
+        std::vector<Vec3> planes;
+        if (reduced_basis_normals_ >= 0 && reduced_basis_fallback_) {
+          const auto& normal = ps.vector(VectorFieldId{reduced_basis_normals_});
+          planes.assign(normal.begin(), normal.begin() + n);
+        }
+        mls.compute(ps.position(), node_support(basis), points, neighbours(basis), table, &ids,
+                    planes.empty() ? nullptr : &planes);
+      },
+      comm_);
   grown_supports_ += mls.grown_points();
   shepard_rows_ += mls.shepard_points();
   reduced_basis_rows_ += mls.reduced_basis_points();

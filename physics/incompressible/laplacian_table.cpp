@@ -34,13 +34,8 @@ const ShapeFunctionTable& LaplacianTable::build(Simulation& sim, const std::vect
   // the floor layer, two planes of nodes being a quadric) falls back below to the shape
   // table's own (linear-basis) Hessian, the paper's Laplacian, rather than to Shepard.
   MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Quadratic, 2));
-  std::string failure;  // collective check: see Discretization::shape_functions
-  try {
-    mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids);
-  } catch (const Error& e) {
-    failure = e.what();
-  }
-  throw_if_any_rank(failure, sim.comm());
+  run_on_every_rank([&] { mls.compute(ps.position(), disc.node_support(Basis::Quadratic), points, rows, quad, &ids); },
+                    sim.comm());
   disc.count_grown_supports(mls.grown_points());
   const std::vector<int>& degenerate = mls.shepard_point_list();
   std::size_t next_degenerate = 0;

@@ -128,13 +128,7 @@ void MirroredWallRows::build(const Simulation& sim, const ShapeFunctionTable& la
 
   MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(lap.basis, 2));
   ShapeFunctionTable table;
-  std::string failure;  // collective check: see Discretization::shape_functions
-  try {
-    mls.compute(nodes, support, points, candidates, table, &ids);
-  } catch (const Error& e) {
-    failure = e.what();
-  }
-  throw_if_any_rank(failure, sim.comm());
+  run_on_every_rank([&] { mls.compute(nodes, support, points, candidates, table, &ids); }, sim.comm());
   const std::vector<int>& shepard = mls.shepard_point_list();  // no second derivatives: keep Eq. 26
   std::size_t next_shepard = 0;
   long long count = 0;

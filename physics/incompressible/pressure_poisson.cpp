@@ -90,13 +90,8 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
       rows.offsets.push_back(static_cast<int>(rows.neighbours.size()));
     }
     MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Linear, 0));
-    std::string failure;  // collective check: see Discretization::shape_functions
-    try {
-      mls.compute(ps.position(), disc.node_support(Basis::Linear), points, rows, inward, &ids);
-    } catch (const Error& e) {
-      failure = e.what();
-    }
-    throw_if_any_rank(failure, sim.comm());
+    run_on_every_rank([&] { mls.compute(ps.position(), disc.node_support(Basis::Linear), points, rows, inward, &ids); },
+                      sim.comm());
     // A guard: a point with no node in its support (above a lone wall particle, in the
     // gas) has no values that sum to one; its row keeps the gradient form.
     for (int p = 0; p < n; ++p) {
