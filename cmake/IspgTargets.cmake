@@ -5,16 +5,13 @@ target_compile_options(ispg_warnings INTERFACE
   -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
   -Wformat=2 -Wimplicit-fallthrough)
 
-# The git commit and version go into summary.json and `ispg --version`. Refreshed at every
-# configure (the bootstrap script configures before each build).
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE ISPG_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} status --porcelain --untracked-files=no
-                OUTPUT_VARIABLE ISPG_GIT_DIRTY OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ISPG_GIT_COMMIT)
-  set(ISPG_GIT_COMMIT "unknown")
-elseif(ISPG_GIT_DIRTY)
-  set(ISPG_GIT_COMMIT "${ISPG_GIT_COMMIT}-modified")
-endif()
-configure_file(${PROJECT_SOURCE_DIR}/cmake/build_info.hpp.in
-               ${PROJECT_BINARY_DIR}/generated/ispg_build_info.hpp @ONLY)
+# The git commit and version go into summary.json and `ispg --version`. The header is
+# written at configure and refreshed at every build (cmake/WriteBuildInfo.cmake says why);
+# ispg_framework depends on the refresh.
+set(ISPG_BUILD_INFO_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/ispg_build_info.hpp
+    -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE})
+execute_process(COMMAND ${CMAKE_COMMAND} ${ISPG_BUILD_INFO_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildInfo.cmake)
+add_custom_target(ispg_build_info
+                  COMMAND ${CMAKE_COMMAND} ${ISPG_BUILD_INFO_ARGS} -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildInfo.cmake
+                  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/ispg_build_info.hpp
+                  COMMENT "Build info: git commit")
