@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "framework/core/error.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/parallel/collective_error.hpp"
 #include "framework/run/simulation.hpp"

@@ -5,7 +5,6 @@
 #include <limits>
 #include <string>
 
-#include "framework/core/error.hpp"
 #include "framework/discretization/collocation_rows.hpp"
 #include "framework/discretization/discretization.hpp"
 #include "framework/linalg/linear_solver.hpp"
