@@ -26,7 +26,10 @@ time:
   end_time: 0.75           # three viscous times
   dt: 0.001
   step_control: adaptive   # the capillary limit sqrt(rho h^3 / (2 pi gamma))
-  safety: 0.5
+  # At mu = 1 the binding limit is the rotational correction's nu dt / h^2 <= 0.6. Safety 1
+  # against 0.5 at 20 per diameter (501 against 1000 steps): Laplace error +0.561% against
+  # +0.560%, Ca last / first viscous time 0.165 against 0.182; half the run time.
+  safety: 1.0
 modules:
   incompressible: {}
   surface_tension:
