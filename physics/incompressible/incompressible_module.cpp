@@ -80,6 +80,13 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
               "The -mu div v* term of Eq. 25 and 27 (the rotational form of the pressure correction); false: the "
               "standard incremental form, p^{n+1} = p* + phi; with it the step is limited to nu dt / h^2 <= 0.6 "
               "(max_time_step says why)");
+  add_real(v, "rotational_factor", 1.0, "",
+           "c of the rotational term -c mu div v* of Eq. 25 and 27. 1 = the paper's, right for its Laplacian "
+           "viscous term (mu lap v = mu grad div v - mu curl curl v); 2 = right for viscous_form weak_stress, whose "
+           "operator div(2 mu e(v)) = mu lap v + mu grad div v has the gradient part 2 mu grad div v "
+           "(tests/verification/oscillating_drop.yaml: what it changed, measured; the cube of tutorial 01 at 60 degrees "
+           "burst with 2 at t = 3.72 ms, so 1 stays the default)",
+           0.0, 2.0);
   add_boolean(v, "moving_configuration_divergence", true,
               "Require the velocity to be divergence-free in the configuration the particles move to "
               "(Eq. 24 with the source div v* - dt tr(grad v* grad v*); pressure_poisson.hpp); false: the "
@@ -154,9 +161,9 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"),
                   p.get<std::string>("pressure_prediction") == "previous", p.get<std::string>("viscous_form") == "weak",
                   p.get<std::string>("viscous_form") == "weak_stress"),
-      rotational_(p.get<bool>("rotational_correction")),
+      rotational_factor_(p.get<bool>("rotational_correction") ? p.get<double>("rotational_factor") : 0.0),
       pressure_(p.get<std::string>("pressure_solver"), p.get<bool>("moving_configuration_divergence"),
-                p.get<bool>("rotational_correction"), p.get<std::string>("pressure_prediction") == "previous",
+                rotational_factor_, p.get<std::string>("pressure_prediction") == "previous",
                 p.get<std::string>("wall_rows") == "neumann_difference" ? p.get<double>("wall_row_offset") : 0.0) {
   if (smoothing_linear_exact_ && smoothing_ > 0) fields_.add_gradient_rows(sim.particles());
   const auto& s = p.sublist("free_surface");
@@ -470,9 +477,12 @@ double IncompressibleModule::max_time_step(const Simulation& sim) const {
   // t = 0.17, 0.6 and 0.3 ran smoothly, as did 1.32 without the rotational term. The limit
   // is the largest stable number measured; time.safety scales it like every other limit.
   const double mu = sim.material().viscosity;
-  if (rotational_ && mu > 0)
+  // With rotational_factor c the explicit term is c times as large, so the limit is taken
+  // on c nu dt / h^2 (measured at c = 1 only).
+  if (rotational_factor_ > 0 && mu > 0)
     for (int p = 0; p < ps.num_owned(); ++p)
-      limit = std::min(limit, kRotationalStepNumber * sim.material().density * ps.spacing()[p] * ps.spacing()[p] / mu);
+      limit = std::min(limit, kRotationalStepNumber * sim.material().density * ps.spacing()[p] * ps.spacing()[p] /
+                                  (rotational_factor_ * mu));
   for (int p = 0; p < ps.num_owned(); ++p) {
     const double speed = std::max(ps.velocity()[p].norm(), ps.smoothed_velocity()[p].norm());
     if (speed > 0) limit = std::min(limit, ps.spacing()[p] / speed);

@@ -97,8 +97,9 @@ class IncompressibleModule : public Module {
   LaplacianTable laplacian_table_;
   const ShapeFunctionTable* lap_ = nullptr;  ///< this step's Laplacian table
   VelocityPrediction prediction_;
-  bool rotational_;  ///< the rotational term of Eq. 27, and with it a viscous step limit
-  /// nu dt / h^2 at most this with the rotational term (max_time_step says why).
+  double rotational_factor_;  ///< c of the rotational term -c mu div v* of Eq. 27 (0 = off), and with it a
+                              ///< viscous step limit
+  /// c nu dt / h^2 at most this with the rotational term (max_time_step says why).
   static constexpr double kRotationalStepNumber = 0.6;
   PressurePoisson pressure_;
   const WallsModule* walls_ = nullptr;

@@ -32,7 +32,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   const int n = ps.num_owned();
   const double dt = sim.dt();
   const double rho = sim.material().density;
-  const double mu = rotational_ ? sim.material().viscosity : 0.0;  // the rotational terms' coefficient
+  const double mu = rotational_factor_ * sim.material().viscosity;  // the rotational terms' coefficient
   const auto& flags = ps.flags();
   const auto& h = ps.spacing();
   const auto& V = ps.vector(f.velocity_coefficient);

@@ -89,11 +89,12 @@ class PressurePoisson {
  public:
   /// wall_row_offset > 0: the wall rows take the difference form of Eq. 26 (header) over
   /// that many spacings; 0: the gradient form.
-  PressurePoisson(std::string solver_name, bool moving_configuration, bool rotational, bool incremental,
+  /// rotational_factor: c of the rotational terms -c mu div v* of Eq. 25 and 27 (0 = none).
+  PressurePoisson(std::string solver_name, bool moving_configuration, double rotational_factor, bool incremental,
                   double wall_row_offset = 0.0)
       : solver_name_(std::move(solver_name)),
         moving_configuration_(moving_configuration),
-        rotational_(rotational),
+        rotational_factor_(rotational_factor),
         incremental_(incremental),
         wall_row_offset_(wall_row_offset) {}
   ~PressurePoisson();
@@ -111,7 +112,7 @@ class PressurePoisson {
  private:
   std::string solver_name_;
   bool moving_configuration_;
-  bool rotational_;  ///< the -mu div v* terms of Eq. 25 and 27
+  double rotational_factor_;  ///< c of the -c mu div v* terms of Eq. 25 and 27
   bool incremental_;
   double wall_row_offset_;  ///< delta of the difference form of Eq. 26, in spacings; 0: the gradient form
   std::unique_ptr<DistributedMatrix> matrix_;

@@ -28,7 +28,9 @@ ispg_verification(taylor_green)
 ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
-ispg_verification_pending(oscillating_drop)  # period within 0.3%; the decay time 14% short of Lamb's
+ispg_verification(oscillating_drop)
+# A relaxation run and the case at 14 and 20 per diameter: about 8 minutes here.
+set_tests_properties(verification.oscillating_drop PROPERTIES TIMEOUT 1800)
 
 # The solder cube of tutorial 01 on a pad at five contact angles (cap.py), pending: at 60
 # and 120 degrees the shape comes within 3% (README: Wall adhesion), not yet 1%.

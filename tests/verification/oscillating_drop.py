@@ -2,7 +2,13 @@
 
 Limits (issue 4), at 20 particles per diameter: the period within 3% of Rayleigh's
 2 pi / omega, omega^2 = 8 gamma / (rho R^3); the amplitude's decay time within 10% of Lamb's
-R^2 / (5 nu); particle-volume drift <= 0.1%. 10 per diameter is run for the table.
+R^2 / (5 nu); particle-volume drift <= 0.1%. 14 per diameter is run for the table (at 10
+the case's colour support of 10 spacings spans the whole drop, and its relaxation burst).
+
+The drop starts relaxed: the round lattice drop first settles under surface tension (a run
+at a high viscosity, RELAXATION), and the case starts from its last snapshot, stretched by
+the case's block `stretch` (a `shape: file` block). From the raw lattice the staircase
+surface's own relaxation runs through the first periods (the case file says what it changed).
 
 The amplitude a(t) is the module oscillating_drop_reference's drop_deformation (from the
 quadrupole moment of all particles, every step). Its extrema are located by a parabola
@@ -19,6 +25,7 @@ of the 3x3 system in `exact_linear_mode`.
 """
 import cmath
 import csv
+import glob
 import math
 import os
 
@@ -27,6 +34,11 @@ from verification_lib import Checks, arguments, finish, metric, run, run_record
 SURFACE_TENSION = 1.0
 DENSITY = 1.0
 VISCOSITY = 0.0070710678118654752  # the case file's
+# The relaxation run: the lattice sphere (no stretch) under surface tension at mu = 0.1 (a
+# viscous time R^2 / nu of 2.5) to t = 2, when its kinetic energy is about 1e-5 of the
+# mode's at its first peak.
+RELAXATION = {"scene.blocks.drop.stretch": "[1,1,1]", "material.viscosity": "0.1", "time.end_time": "2.0",
+              "output.interval": "2.0"}
 
 
 def extrema(times, values, min_separation):
@@ -147,10 +159,16 @@ def exact_linear(radius):
 
 args = arguments(__doc__)
 record = {"runs": []}
-for n in (10, 20):
+for n in (14, 20):
     label = "n%d" % n
+    spacing = {"scene.blocks.drop.spacing": repr(1.0 / n)}
     try:
-        summary, history = run(args, label, {"scene.blocks.drop.spacing": repr(1.0 / n)})
+        # The relaxed start (module docstring): the round lattice drop settles under surface
+        # tension at a high viscosity, then its last snapshot is stretched into the spheroid.
+        run(args, label + "_relax", dict(spacing, **RELAXATION))
+        snapshots = sorted(glob.glob(os.path.join(args.out, label + "_relax", "particles", "step_*.h5")))
+        summary, history = run(args, label, dict(spacing, **{"scene.blocks.drop.shape": "file",
+                                                             "scene.blocks.drop.file": snapshots[-1]}))
         r = run_record(summary)
         rayleigh, lamb = metric(summary, "rayleigh_period"), metric(summary, "lamb_decay_time")
     except SystemExit as failure:  # a run the solver stopped: what it reached is analysed

@@ -34,8 +34,9 @@ time:
   step_control: adaptive   # the capillary limit sqrt(rho h^3 / (2 pi gamma))
   safety: 1.0
 modules:
-  # Measured at 20 per diameter (period against Rayleigh, decay time against Lamb from the
-  # mode's energy, as the driver does; three periods unless the run stopped):
+  # Measured at 20 per diameter from the raw stretched lattice (no relaxation), colour support
+  # 8, rotational_factor 1 (period against Rayleigh, decay time against Lamb from the mode's
+  # energy, as the driver does; three periods unless the run stopped):
   #  - defaults (strong viscous form, no diffusion correction): period +8.2% after half a
   #    period; by t = 0.65 the largest speed had grown to 2.2 (ten times the mode's), a
   #    blow-up under way (the run was stopped there);
@@ -47,7 +48,7 @@ modules:
   #    surface_viscous_stress period -0.9%, decay time -4.0% (but weak removes half the
   #    physical dissipation and the surface stress 2/5 of it: right for the wrong reasons);
   #  - weak_stress + diffusion_correction + shifting 2: period -0.5%, decay time -34%;
-  #  - weak_stress + diffusion_correction + shifting 1 (this file): see the driver's output.
+  #  - weak_stress + diffusion_correction + shifting 1: period +0.10%, decay time -14.0%.
   # The decay time depends on the shift and on the window more than on the physics (shifting
   # S, decay time against Lamb fitted to t <= 1.0 / 1.7 / 2.4):
   #    S = 0     -22% / (blew up at t = 1.33; -0.4% to t = 1.3)
@@ -57,7 +58,7 @@ modules:
   # so the amplitude does not decay exponentially (fast at first, slowly later), and no S is
   # kept for passing: a 10% check on this measure would pass by chance. Carrying the shifted
   # particle's velocity and pressure along (v += grad v . dr) left S = 1 at -30% to t = 1.5.
-  # With S = 1 (this file), other changes, decay time against Lamb over the whole run:
+  # With S = 1 (support 8, factor 1, raw lattice), other changes, decay time against Lamb over the whole run:
   #  - time step at 1 / 0.5 / 0.25 times the capillary limit (543 / 1078 / 2153 steps):
   #    -14.0% / -9.4% / -15.8%, period +0.10% / -0.10% / -0.14%: not a time-step error;
   #  - the round lattice set moving with the mode's potential flow (block velocity_gradient
@@ -69,12 +70,23 @@ modules:
   # as Lamb's for two periods, then hardly at all, and the quadrupole tensor keeps the
   # lattice's symmetry throughout (x and y parts equal, no off-diagonal part), so the
   # energy does not go to the other l = 2 orientations.
+  # This file (the driver starts it relaxed, oscillating_drop.py says how): weak_stress with
+  # rotational_factor 2 and colour support 10. Decay time against Lamb from the driver's
+  # energy fit on the windows t <= 1.0 / 1.7 / 2.4 / 3.2 / 4.0 / 4.8 of one run to t = 4.8
+  # (20 per diameter; the exact linear mode's decay time is 5.4% above Lamb's):
+  #    rotational_factor 1, support 10:  -23.2 / -20.0 / -18.2 / -17.4 / -15.9 / -14.6%, period +2.2..+3.0%
+  #    rotational_factor 2, support 10:   -5.8 /  -3.3 /  -0.4 /  +4.4 /  +7.7 /  +9.8%, period +1.8..+2.9%
+  #    rotational_factor 2, support 8:   -22.2 /  -3.9 /  -4.5 / +11.3 / +35.9 / +54.8% (the mode gains energy)
+  #    rotational_factor 0 (no rotational term), support 10, to t = 2.4: -34.6 / -31.8 / -29.4%
+  # and from the raw lattice (support 8) to t = 2.4: factor 1 -37.5 / -26.3 / -14.0%, factor 2
+  # -27.3 / -9.9 / +46.9%, factor 0 -45.2 / -37.9 / -25.3%.
   incompressible:
     viscous_form: weak_stress   # traction-free free surface: the physical dissipation
+    rotational_factor: 2        # the gradient part of div(2 mu e(v)) is 2 mu grad div v
     shifting: 1
   surface_tension:
     estimator: colour
-    colour_support: 8
+    colour_support: 10
     diffusion_correction: true  # the l = 2 restoring curvature without the smoothing's loss
   oscillating_drop_reference: {axis: z}
 output:
