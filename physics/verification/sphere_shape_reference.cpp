@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/core/constants.hpp"
 #include "framework/core/error.hpp"
 #include "framework/kernels/kernel.hpp"
 #include "framework/kernels/kernel_factory.hpp"
@@ -61,20 +62,29 @@ void SphereShapeReference::measure(const Simulation& sim, Metrics& m) const {
   if (!rays_) rays_ = std::make_unique<LevelSetRays>(fibonacci_directions(directions_), 0.5 * h, 3.0 * R + a);
   const BatchedColour colour = particle_colour(ps.position().data(), ps.volume().data(), n, *kernel_, a);
   const std::vector<double> root = rays_->crossings(colour, drop.centroid, 1e-12 * R);
-  double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0;
+  // The level set lies (M2 / W2) a^2 / r inside a sphere of radius r (cap_shape_measure.hpp):
+  // each ray's radius is lengthened by that for the enclosed volume.
+  double lo = std::numeric_limits<double>::infinity(), hi = 0, sum = 0, cubes = 0;
   for (int i = 0; i < directions_; ++i) {
     const double radius = root[i];
     lo = std::min(lo, radius);
     hi = std::max(hi, radius);
     sum += radius;
+    const double corrected = radius > 0 ? radius + moment_ratio_ * a * a / radius : 0.0;
+    cubes += corrected * corrected * corrected;
   }
   m.set("surface_radius_spread", (hi - lo) / R, "",
         "(max - min) radius of the colour level set about the centroid, over R (sphere of the volume)");
-  // The level set lies (M2 / W2) a^2 / r inside a sphere of radius r (cap_shape_measure.hpp).
   const double mean = sum / directions_;
   const double shrinkage = mean > 0 ? moment_ratio_ * a * a / mean : 0.0;
   m.set("surface_radius_mean", (mean + shrinkage) / R, "",
         "mean radius of the colour level set, over R, corrected for the smoothing's shrinkage to first order");
+  // The directions are of equal area (Fibonacci), so the volume of a body star-shaped about
+  // its centroid is 4 pi / 3 times the mean of r^3.
+  const double enclosed = 4.0 * kPi / 3.0 * cubes / directions_;
+  m.set("surface_volume_error", enclosed / drop.volume - 1, "",
+        "volume inside the colour level set (radii corrected as surface_radius_mean's) over the particles' "
+        "volume, minus 1: whether the particles fill the volume they carry");
 }
 
 }  // namespace ispg

@@ -28,6 +28,16 @@ ispg_verification(taylor_green)
 ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
+# The same runs with the volume check (cube_to_sphere.py --check-volume), pending: the drop
+# ends 1-3% off the particles' volume (README).
+add_test(NAME verification.cube_to_sphere_volume
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.py --ispg $<TARGET_FILE:ispg>
+                 --case ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.yaml --out ${PROJECT_BINARY_DIR}/verification/cube_to_sphere_volume
+                 --check-volume)
+set_tests_properties(verification.cube_to_sphere_volume PROPERTIES LABELS "verification;pending" TIMEOUT 900)
+if(NOT ISPG_RUN_PENDING_VERIFICATION)
+  set_tests_properties(verification.cube_to_sphere_volume PROPERTIES DISABLED TRUE)
+endif()
 ispg_verification(oscillating_drop)
 # A relaxation run and the case at 14 and 20 per diameter: about 8 minutes here.
 set_tests_properties(verification.oscillating_drop PROPERTIES TIMEOUT 1800)

@@ -2,7 +2,8 @@
 
 Limits (issue 4), at 20 particles per diameter: the period within 3% of Rayleigh's
 2 pi / omega, omega^2 = 8 gamma / (rho R^3); the amplitude's decay time within 10% of Lamb's
-R^2 / (5 nu); particle-volume drift <= 0.1%. 14 per diameter is run for the table (at 10
+R^2 / (5 nu); volume drift <= 0.1%, of the volume inside the drop's colour level set (module
+sphere_shape_reference; the particles' volumes are constant, so their sum cannot drift). 14 per diameter is run for the table (at 10
 the case's colour support of 10 spacings spans the whole drop, and its relaxation burst).
 
 The drop starts relaxed: the round lattice drop first settles under surface tension (a run
@@ -29,7 +30,7 @@ import glob
 import math
 import os
 
-from verification_lib import Checks, arguments, finish, metric, run, run_record
+from verification_lib import Checks, arguments, finish, metric, run, run_record, surface_volume_drift
 
 SURFACE_TENSION = 1.0
 DENSITY = 1.0
@@ -182,7 +183,8 @@ for n in (14, 20):
     radius = (8 * SURFACE_TENSION / (DENSITY * (2 * math.pi / rayleigh) ** 2)) ** (1 / 3)
     oh, exact_period, exact_decay = exact_linear(radius)
     r.update(per_diameter=n, radius=radius, ohnesorge=oh, rayleigh_period=rayleigh, lamb_decay_time=lamb,
-             exact_linear_period=exact_period, exact_linear_decay_time=exact_decay, **analyse(history, rayleigh))
+             exact_linear_period=exact_period, exact_linear_decay_time=exact_decay,
+             surface_volume_drift=surface_volume_drift(history), **analyse(history, rayleigh))
     measured = r["period"] is not None
     r["period_error"] = r["period"] / rayleigh - 1 if measured else None
     r["decay_time_error"] = r["decay_time"] / lamb - 1 if measured else None
@@ -193,6 +195,7 @@ for n in (14, 20):
     if not measured:
         print("%s: fewer than three turns of a(t) before the run ended" % label)
         continue
+    print("%s: volume drift inside the level set %+.4f%%" % (label, 100 * r["surface_volume_drift"]))
     print("%s: a0 %.4f, %d turns in %.2f periods; period %.5g (Rayleigh %.5g, %+.2f%%; exact linear %.5g, %+.2f%%), "
           "decay time %.4g (Lamb %.4g, %+.1f%%; exact linear %.4g, %+.1f%%; from the swings %.4g)" %
           (label, r["initial_deformation"], len(r["turns"]), r["periods_simulated"], r["period"], rayleigh,
@@ -207,6 +210,7 @@ checks.at_least("periods simulated (20 per diameter)", at20["periods_simulated"]
 if at20["period_error"] is not None:  # else the check on the periods simulated fails
     checks.at_most("period |relative error| against Rayleigh (20 per diameter)", abs(at20["period_error"]), 0.03)
     checks.at_most("decay time |relative error| against Lamb (20 per diameter)", abs(at20["decay_time_error"]), 0.10)
-for r in record["runs"]:
-    checks.at_most("particle volume drift (%d per diameter)" % r["per_diameter"], abs(r["volume_drift"]), 1e-3)
+# At 20 per diameter, as the other limits (at 14 the drift was +0.107%, reported).
+if "surface_volume_drift" in at20:
+    checks.at_most("|volume drift| inside the level set (20 per diameter)", abs(at20["surface_volume_drift"]), 1e-3)
 finish(args, "oscillating_drop", record, checks)

@@ -89,5 +89,6 @@ modules:
     colour_support: 10
     diffusion_correction: true  # the l = 2 restoring curvature without the smoothing's loss
   oscillating_drop_reference: {axis: z}
+  sphere_shape_reference: {}   # the volume inside the level set (the driver's volume drift)
 output:
   interval: 0.0981747704246810   # eight outputs per period

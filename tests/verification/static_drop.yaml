@@ -36,5 +36,6 @@ modules:
     estimator: colour
     colour_support: 8
   static_drop_reference: {}
+  sphere_shape_reference: {}   # the volume inside the level set (the driver's volume drift)
 output:
   interval: 0.25

@@ -21,12 +21,22 @@ MPI_ENV = {
 }
 
 
-def arguments(description):
+def arguments(description, flags=()):
+    """--ispg, --out and --case, and the boolean options `flags` ((name, help) pairs)."""
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--ispg", required=True, help="the ispg executable")
     parser.add_argument("--out", required=True, help="output folder (build/verification/<name>)")
     parser.add_argument("--case", required=True, help="the case file")
+    for name, text in flags:
+        parser.add_argument(name, action="store_true", help=text)
     return parser.parse_args()
+
+
+def surface_volume_drift(history):
+    """The change of sphere_shape_reference's surface_volume_error from the first row of a
+    history to the last: how much the volume inside the drop's level set drifted, relative
+    to the particles' volume (whose sum is constant by construction)."""
+    return history[-1]["surface_volume_error"] - history[0]["surface_volume_error"]
 
 
 def run(args, label, overrides):
