@@ -167,6 +167,11 @@ for n in (14, 20):
         # The relaxed start (module docstring): the round lattice drop settles under surface
         # tension at a high viscosity, then its last snapshot is stretched into the spheroid.
         run(args, label + "_relax", dict(spacing, **RELAXATION))
+    except SystemExit as failure:  # no start for the case: nothing to analyse
+        print("%s FAILED: %s" % (label, failure))
+        record["runs"].append({"per_diameter": n, "status": "relaxation failed", "periods_simulated": 0})
+        continue
+    try:
         snapshots = sorted(glob.glob(os.path.join(args.out, label + "_relax", "particles", "step_*.h5")))
         summary, history = run(args, label, dict(spacing, **{"scene.blocks.drop.shape": "file",
                                                              "scene.blocks.drop.file": snapshots[-1]}))
@@ -205,9 +210,10 @@ for n in (14, 20):
 
 checks = Checks()
 at20 = record["runs"][1]
-checks.at_most("initial deformation a0 (<= 5% of R)", at20["initial_deformation"], 0.05)
 checks.at_least("periods simulated (20 per diameter)", at20["periods_simulated"], 2.99)
-if at20["period_error"] is not None:  # else the check on the periods simulated fails
+if "initial_deformation" in at20:  # else the relaxation failed, and the check above with it
+    checks.at_most("initial deformation a0 (<= 5% of R)", at20["initial_deformation"], 0.05)
+if at20.get("period_error") is not None:  # else the check on the periods simulated fails
     checks.at_most("period |relative error| against Rayleigh (20 per diameter)", abs(at20["period_error"]), 0.03)
     checks.at_most("decay time |relative error| against Lamb (20 per diameter)", abs(at20["decay_time_error"]), 0.10)
 # At 20 per diameter, as the other limits (at 14 the drift was +0.107%, reported).
