@@ -1,10 +1,9 @@
 #pragma once
 // Module "sphere_shape_reference": how far a drop is from the sphere of its volume, for a
-// body that relaxes to one (verification.cube_to_sphere). The drop's surface is the level
-// set C = 1/2 of its colour function C(x) = sum_J V_J W(x - x_J; a), W the Wendland C2
-// kernel (unit integral) with support a = colour_support spacings. Its radius r(d) about
-// the centroid is found along `directions` directions of a Fibonacci sphere
-// (level_set_rays.hpp: brackets half a spacing wide, false position within them).
+// body that relaxes to one (verification.cube_to_sphere), and the volume its surface
+// encloses (the free drops' volume check). The measure is SphereShapeMeasure
+// (sphere_shape_measure.hpp): the level set C = 1/2 of the particles' colour over
+// `colour_support` spacings, found along `directions` rays from the centroid.
 // Metrics (history.csv, measured every `every_steps` steps, and summary.json at the end):
 //   surface_radius_spread   (max r - min r) / R, R the radius of a sphere of the volume
 //   surface_radius_mean     mean r / R, r lengthened by the smoothing's shrinkage of the
@@ -31,8 +30,7 @@
 
 namespace ispg {
 
-class Kernel;
-class LevelSetRays;
+class SphereShapeMeasure;
 
 class SphereShapeReference : public Module {
  public:
@@ -49,13 +47,9 @@ class SphereShapeReference : public Module {
   /// The shape's metrics now (what add_metrics repeats between measurements).
   void measure(const Simulation& sim, Metrics& metrics) const;
 
-  double colour_support_;
-  int directions_;
-  std::unique_ptr<Kernel> kernel_;
-  double moment_ratio_;  ///< M2 / W2 of the kernel's central plane (kernel_plane_moment.hpp)
-  /// The rays from the centroid; they keep the last radii to bracket the next crossings
-  /// (a cache: the result does not depend on it beyond the root finder's tolerance).
-  mutable std::unique_ptr<LevelSetRays> rays_;
+  /// Keeps the last radii to bracket the next crossings (a cache: the result does not
+  /// depend on it beyond the root finder's tolerance).
+  std::unique_ptr<SphereShapeMeasure> measure_;
   mutable SampledMetrics sampled_;  ///< every_steps
 };
 
