@@ -3,11 +3,11 @@
 Limits (issue 4): at the end, the spread of the surface radius about the centroid,
 (max - min) / R with R the radius of a sphere of the drop's volume, at most 2%; the volume
 drift at most 0.1%. The particles' volumes are constant, so their sum cannot drift; the
-volume measured is the one inside the level set, at the end, against the particles' volume,
-less the same measure's reading on the lattice ball (its bias on a cut lattice, +0.1% to
-+0.4%). That check runs only with --check-volume (the pending test
-verification.cube_to_sphere_volume): the drop ends 1-3% off (README). The surface is the level set of the particles' colour
-function (module sphere_shape_reference, whose header says how and why); the test also
+volume measured is the one inside the level set (at half the colour's plateau), at the end,
+against the particles' volume, less the same measure's reading on the lattice ball (its bias
+on a cut lattice, +0.06% to +0.67%). That check runs only with --check-volume (the pending
+test verification.cube_to_sphere_volume): the drop ends 0.3-6.4% off (README). The surface
+is the level set of the particles' colour function (module sphere_shape_reference, whose header says how and why); the test also
 records that spread for a lattice ball of the same volume and spacing (the measure's floor
 on a cut lattice), the kinetic energy at the end and the Laplace pressure of the sphere.
 Four resolutions, 8, 10, 11 and 12 particles per edge (512 to 1728 particles; 11 is the
