@@ -53,8 +53,9 @@ void SphereShapeReference::measure(const Simulation& sim, Metrics& m) const {
   m.set("surface_radius_mean", shape.mean_radius, "",
         "mean radius of the colour level set, over R, corrected for the smoothing's shrinkage to first order");
   m.set("surface_volume_error", shape.volume_error, "",
-        "volume inside the colour level set (radii corrected as surface_radius_mean's) over the particles' "
-        "volume, minus 1: whether the particles fill the volume they carry");
+        "volume inside the colour's level set at half its interior plateau (radii corrected as "
+        "surface_radius_mean's) over the particles' volume, minus 1: whether the particles fill the volume "
+        "they carry");
 }
 
 }  // namespace ispg

@@ -8,8 +8,9 @@
 //   surface_radius_spread   (max r - min r) / R, R the radius of a sphere of the volume
 //   surface_radius_mean     mean r / R, r lengthened by the smoothing's shrinkage of the
 //                           level set, to first order (cap_shape_measure.hpp)
-//   surface_volume_error    volume inside the level set (each ray so lengthened) over the
-//                           particles' volume, minus 1. The particles' volumes are constant,
+//   surface_volume_error    volume inside the level set at half the colour's interior
+//                           plateau (each ray so lengthened) over the particles' volume,
+//                           minus 1. The particles' volumes are constant,
 //                           so their sum cannot drift; this says whether they still fill it
 // Why a level set and not the particles: the particle centres of a lattice ball stand a
 // spacing apart in radius wherever the lattice's steps are. Why 4 spacings: measured with
