@@ -9,6 +9,7 @@
 #include "framework/params/declare.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
+#include "geometry/cells/voronoi_cell_volumes.hpp"
 #include "physics/incompressible/relative_density.hpp"
 #include "physics/incompressible/velocity_update.hpp"
 #include "physics/walls/walls_module.hpp"
@@ -55,6 +56,11 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "The shift of a particle that is not on the free surface but has free-surface neighbours: full, or "
              "tangential (its part along the mean normal of those neighbours removed, so the layers under the "
              "surface are not pushed into it; velocity_update.hpp)");
+  add_boolean(v, "shift_projection", false,
+              "Remove the divergence of the particle shift before the particles move: delta r -= grad psi with "
+              "lap psi = div delta r, solved on the pressure step's matrix (psi = 0 at the free surface, no flux "
+              "through walls), so that the shift moves particles like an incompressible flow and changes no volume "
+              "(incompressible_module.cpp: project_shift says why)");
   add_boolean(v, "shift_correction", false,
               "A shifted particle takes the velocity and pressure of the point it is shifted to (first-order "
               "Taylor correction; velocity_update.hpp); false: it keeps its own");
@@ -96,6 +102,11 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "particles' kernel number density relative to the starting lattice's (relative_density.hpp says why), so "
            "a fraction beta of the density error is removed per step; 0 = none (the paper's Eq. 24)",
            0.0, 1.0);
+  add_choice(v, "density_measure", "kernel", {"kernel", "voronoi"},
+             "The density that density_relaxation and the interior_density metric read: kernel = the kernel number "
+             "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
+             "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; particles whose cell is unbounded or "
+             "reaches beyond two spacings get no target)");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
              "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
              "velocity); neumann_difference = Eq. 26 with the normal derivative taken as the difference of phi "
@@ -145,11 +156,12 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       smoothing_linear_exact_(p.get<std::string>("velocity_smoothing_form") == "linear_exact"),
       shift_{p.get<double>("shifting"), p.get<bool>("shift_wall_images"), p.get<bool>("shift_correction"),
              p.get<double>("shift_pair_repulsion"), p.get<bool>("shift_leaves_walls"),
-             p.get<std::string>("shift_near_surface") == "tangential"},
+             p.get<std::string>("shift_near_surface") == "tangential", {}},
       ambient_pressure_(p.get<double>("ambient_pressure")),
       surface_viscous_stress_(p.get<bool>("surface_viscous_stress")),
       steady_speed_(p.get<double>("steady_speed")),
       density_relaxation_(p.get<double>("density_relaxation")),
+      voronoi_density_(p.get<std::string>("density_measure") == "voronoi"),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
@@ -172,6 +184,49 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
   // The detection's own radius (2.1 spacings, free_surface_detection.hpp) must be inside
   // the neighbour lists, which otherwise reach only the kernel support.
   sim.discretization().require_search_radius(surface_params_.support_factor);
+  if (p.get<bool>("shift_projection")) {
+    shift_potential_ = sim.particles().add_scalar(
+        {"shift_potential", FieldType::Scalar, "length^2", "scratch: psi of the shift projection", false, false});
+    shift_.projection = [this, &sim](std::vector<Vec3>& shift) { project_shift(sim, shift); };
+  }
+}
+
+void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shift) {
+  // Why: the shift is a move of the particles, not a velocity, so the pressure step does not
+  // see it, and its divergence changes the space the particles fill. Near the free surface
+  // grad C points into the liquid; the layers under the surface are shifted outwards while
+  // the surface particles keep only their tangential part, so the liquid swells.
+  // The projection is that of Eq. 24-29 applied to the displacement: with the pressure
+  // step's rows (Dirichlet psi = 0 at the free surface, so the surface moves to take up
+  // what the interior gives off).
+  // Measured on the cube of tests/verification/cube_to_sphere.yaml (level-set volume of
+  // module sphere_shape_reference against the particles' at t = 3, 10 / 11 per edge):
+  // without the projection -0.35% / +6.44%; with it -1.11% / -1.83% (11: -0.03% at t = 1.5,
+  // then the surface layer grew from 554 to 602 particles and the volume fell); with it and
+  // density_relaxation 0.02 on the Voronoi measure +0.37% / +0.52% (the measure alone at
+  // 0.05: +0.39% / +1.36%, the radius spread 2.0% / 4.0%). It costs a second solve with the
+  // pressure step's matrix.
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  auto& d = ps.vector(fields_.load);
+  std::copy(shift.begin(), shift.end(), d.begin());
+  disc.update_ghosts(ps, {fields_.load.index});
+  const auto& shape = disc.shape_functions(ps, 1);
+  std::vector<double> source(n), psi(n, 0.0);
+  for (int p = 0; p < n; ++p) source[p] = divergence(shape, p, d);
+  if (!pressure_.solve_projection(sim, source, psi)) return;
+  auto& field = ps.scalar(shift_potential_);
+  std::copy(psi.begin(), psi.end(), field.begin());
+  disc.update_ghosts(ps, {shift_potential_.index});
+  for (int p = 0; p < n; ++p) {
+    Vec3 move = shift[p] - gradient(shape, p, field);
+    const double h = ps.spacing()[p];
+    if (walls_ && (ps.flags()[p] & kWallContact)) move = walls_->tangential_part(ps.position()[p], h, move);
+    const double limit = 0.1 * h;
+    if (move.norm() > limit) move *= limit / move.norm();
+    shift[p] = move;
+  }
 }
 
 IncompressibleModule::~IncompressibleModule() = default;
@@ -429,8 +484,22 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
 std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
-  const std::vector<double> rho = relative_density(ps, sim.discretization().neighbours(),
-                                                   walls_ ? &walls_->walls() : nullptr, surface_params_.support_factor);
+  std::vector<double> rho;
+  std::vector<char> measured(n, 1);
+  if (voronoi_density_) {
+    double h_max = 0;
+    for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
+    const std::vector<Vec3> local(ps.position().begin(), ps.position().begin() + ps.num_local());
+    const std::vector<double> cell = voronoi_cell_volumes(local, n, 2.0 * h_max);
+    rho.assign(n, 1.0);
+    for (int p = 0; p < n; ++p) {
+      measured[p] = cell[p] > 0;
+      if (measured[p]) rho[p] = ps.volume()[p] / cell[p];
+    }
+  } else {
+    rho = relative_density(ps, sim.discretization().neighbours(), walls_ ? &walls_->walls() : nullptr,
+                           surface_params_.support_factor);
+  }
   std::vector<double> target;
   if (density_relaxation_ > 0) target.assign(n, 0.0);
   double sum = 0, volume = 0;
@@ -438,6 +507,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     if (dirichlet_[p]) continue;
     // The interior rows of Eq. 24, and the wall particles' when they hold it too.
     if ((ps.flags()[p] & kWallContact) && !mirror_wall_rows_) continue;
+    if (!measured[p]) continue;
     sum += ps.volume()[p] * rho[p];
     volume += ps.volume()[p];
     if (density_relaxation_ > 0) target[p] = density_relaxation_ * (rho[p] - 1.0) / sim.dt();

@@ -74,10 +74,14 @@ class IncompressibleModule : public Module {
   double smoothing_;
   bool smoothing_linear_exact_;  ///< velocity_smoothing_form: linear_exact
   ParticleShiftSettings shift_;
+  /// shift_projection: removes the shift's divergence (project_shift); the potential's field.
+  void project_shift(Simulation& sim, std::vector<Vec3>& shift);
+  ScalarFieldId shift_potential_;
   double ambient_pressure_;
   bool surface_viscous_stress_;
   double steady_speed_;
   double density_relaxation_;  ///< beta (target_divergence)
+  bool voronoi_density_;       ///< density_measure: voronoi
   double interior_density_ = 1.0;
   bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
   MirroredWallRows mirrored_rows_;

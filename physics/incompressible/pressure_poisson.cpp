@@ -21,6 +21,14 @@ PressurePoisson::~PressurePoisson() = default;
 
 namespace {
 enum class RowKind { interior, dirichlet, wall, mirrored_wall, pinned };
+
+Teuchos::ParameterList solver_defaults() {
+  Teuchos::ParameterList defaults;
+  defaults.set("solver", std::string("gmres"));
+  defaults.set("preconditioner", std::string("ifpack2_ilut"));
+  defaults.set("tolerance", 1e-10);
+  return defaults;
+}
 }
 
 PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
@@ -67,6 +75,9 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   report.wall_rows = sim.comm().sum(walls_here);
   report.mirrored_wall_rows = sim.comm().sum(mirrored_here);
   report.interior_rows = sim.comm().sum(interior_here);
+  continuity_row_.assign(n, 0);
+  for (int p = 0; p < n; ++p) continuity_row_[p] = kind[p] == RowKind::interior || kind[p] == RowKind::mirrored_wall;
+  last_pinned_ = report.pinned;
 
   if (!matrix_ || pattern_version_ != disc.pattern_version()) {
     matrix_ = std::make_unique<DistributedMatrix>(make_collocation_matrix(sim.comm().raw(), ps, lap));
@@ -168,10 +179,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   }
   auto& phi_field = ps.scalar(f.phi);
   std::copy(phi_field.begin(), phi_field.begin() + n, phi.begin());
-  Teuchos::ParameterList defaults;
-  defaults.set("solver", std::string("gmres"));
-  defaults.set("preconditioner", std::string("ifpack2_ilut"));
-  defaults.set("tolerance", 1e-10);
+  const Teuchos::ParameterList defaults = solver_defaults();
   sim.record_solve(sim.solver(solver_name_, defaults).solve(*matrix_, b, phi));
   std::copy(phi.begin(), phi.end(), phi_field.begin());
   disc.update_ghosts(ps, {f.phi.index});
@@ -182,6 +190,20 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   std::copy(p_new.begin(), p_new.end(), ps.pressure().begin());
   disc.update_ghosts(ps, {ps.find_field("pressure")});
   return report;
+}
+
+bool PressurePoisson::solve_projection(Simulation& sim, const std::vector<double>& divergence,
+                                       std::vector<double>& psi) {
+  if (!matrix_ || last_pinned_) return false;
+  const auto& h = sim.particles().spacing();
+  const int n = static_cast<int>(continuity_row_.size());
+  std::vector<double> b(n, 0.0);
+  for (int p = 0; p < n; ++p)
+    if (continuity_row_[p]) b[p] = h[p] * h[p] * divergence[p];
+  const Teuchos::ParameterList defaults = solver_defaults();
+  psi.resize(n);
+  sim.record_solve(sim.solver(solver_name_, defaults).solve(*matrix_, b, psi));
+  return true;
 }
 
 }  // namespace ispg

@@ -109,7 +109,16 @@ class PressurePoisson {
                          const WallsModule* walls, const std::vector<double>& target_divergence = {},
                          const MirroredWallRows* mirrored = nullptr);
 
+  /// Solves the last run's system (same matrix, same rows) for psi with the source
+  /// `divergence` (per owned particle) in the continuity rows and zero in the others: psi = 0
+  /// at the free surface, n . grad psi = 0 at the walls, h^2 lap psi = h^2 divergence inside.
+  /// psi (owned) is the initial guess in, the solution out. Returns false, leaving psi as it
+  /// is, when there was no run or the last one had no Dirichlet row (phi pinned at a particle).
+  bool solve_projection(Simulation& sim, const std::vector<double>& divergence, std::vector<double>& psi);
+
  private:
+  std::vector<char> continuity_row_;  ///< per owned particle of the last run: an interior or mirrored row
+  bool last_pinned_ = true;
   std::string solver_name_;
   bool moving_configuration_;
   double rotational_factor_;  ///< c of the -c mu div v* terms of Eq. 25 and 27

@@ -267,8 +267,9 @@ double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     vmax = std::max(vmax, vs.norm());
   }
   const bool shifting = shift_settings.strength > 0;
-  const std::vector<Vec3> shift =
+  std::vector<Vec3> shift =
       shifting ? particle_shift(sim, f, walls, shift_settings, v_smooth) : std::vector<Vec3>(n, Vec3::Zero());
+  if (shifting && shift_settings.projection) shift_settings.projection(shift);
   if (shifting && shift_settings.correct_fields) take_fields_at_shift(ps, shape, V, shift, walls);
   for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j] + shift[j];
   if (walls) walls->keep_out(ps, {VectorFieldId{ps.find_field("velocity")}, VectorFieldId{ps.find_field("smoothed_velocity")}});

@@ -23,6 +23,7 @@
 //
 // Walls: a no-slip wall particle neither moves nor keeps a velocity; on a free-slip wall
 // particle the velocity component into the wall is removed.
+#include <functional>
 #include <vector>
 
 #include "framework/shape/shape_function_table.hpp"
@@ -59,6 +60,9 @@ struct ParticleShiftSettings {
   /// themselves only move along it; the layers pack against the surface (Lind et al. 2012
   /// shift tangentially in the whole free-surface region, not only on its particles).
   bool tangential_near_surface = false;
+  /// Applied to the shifts before the particles move (the module's shift_projection: the
+  /// shift made divergence-free); empty = none.
+  std::function<void(std::vector<Vec3>& shift)> projection;
 };
 
 /// Eq. 30-31: sets smoothed_velocity, updates velocity (v-hat) and moves the owned particles,
