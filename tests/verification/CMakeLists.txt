@@ -29,7 +29,7 @@ ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
 # The same runs with the volume check (cube_to_sphere.py --check-volume), pending: the drop
-# ends 0.3-6.4% off the particles' volume (README).
+# ends 0.01-0.61% off the particles' volume, within 0.1% at 12 per edge only (README).
 add_test(NAME verification.cube_to_sphere_volume
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.py --ispg $<TARGET_FILE:ispg>
                  --case ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.yaml --out ${PROJECT_BINARY_DIR}/verification/cube_to_sphere_volume

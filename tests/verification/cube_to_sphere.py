@@ -6,7 +6,8 @@ drift at most 0.1%. The particles' volumes are constant, so their sum cannot dri
 volume measured is the one inside the level set (at half the colour's plateau), at the end,
 against the particles' volume, less the same measure's reading on the lattice ball (its bias
 on a cut lattice, +0.06% to +0.67%). That check runs only with --check-volume (the pending
-test verification.cube_to_sphere_volume): the drop ends 0.3-6.4% off (README). The surface
+test verification.cube_to_sphere_volume): the drop ends 0.01-0.61% off (README), within
+0.1% at 12 per edge only. The surface
 is the level set of the particles' colour function (module sphere_shape_reference, whose header says how and why); the test also
 records that spread for a lattice ball of the same volume and spacing (the measure's floor
 on a cut lattice), the kinetic energy at the end and the Laplace pressure of the sphere.

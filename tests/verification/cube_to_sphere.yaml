@@ -20,6 +20,17 @@
 #   (the default then was 1e-10: the face-centre columns' outer layers drifted off, their
 #   shape functions degenerated and the divergence grew 55-fold in one step), a burst to
 #   speed 0.8 at t = 1.05 (3e-3) and a smooth run (1e-2, spread 1.55% at t = 1.5).
+# The volume (module sphere_shape_reference: the level-set volume against the particles',
+# less the same measure's reading on the lattice ball) at t = 3, 8 / 10 / 11 / 12 per edge:
+#   the settings above                                 -3.98 / -0.35 / +6.38 / +3.93%
+#   + density_relaxation 0.05 (kernel density)         +2.75 / +1.31 / +1.02%, 12 burst
+#   + shift_projection, density_relaxation 0.02 on density_measure voronoi (this file)
+#                                                      +0.61 / +0.20 / +0.45 / +0.01%
+#   (spread 2.20 / 1.75 / 1.47 / 1.86%). Without them the particles clump in pairs (at 11
+#   per edge 12% of them had a neighbour closer than 0.8 spacings by t = 0.5, 15% at t = 3)
+#   and the interior swells (its Voronoi cells 7.5% larger than the particles' volume);
+#   shift_pair_repulsion, which keeps the pairs apart, swung the volume from -3.5% to +18%
+#   between resolutions and burst at 10 or 12 per edge (0.05 to 3 tried).
 case:
   name: cube_to_sphere
   description: A liquid cube relaxing to a sphere under surface tension
@@ -50,6 +61,9 @@ modules:
   incompressible:
     viscous_form: weak_stress
     shifting: 10
+    shift_projection: true
+    density_relaxation: 0.02
+    density_measure: voronoi
     free_surface:
       filled_threshold: 0.85
   surface_tension:
