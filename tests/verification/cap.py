@@ -5,8 +5,10 @@ Limits (issue 5), at 11 particles per edge: height and width within 1% of the ca
 cap computed here from V = (pi/3) R^3 (2 + cos t)(1 - cos t)^2, h = R (1 - cos t), width the
 base diameter 2 R sin t up to 90 degrees, else 2R); the contact angle of the final shape
 (tan(theta/2) = h / r_b, module cap_shape_reference) within 2 degrees of the imposed one;
-particle-volume drift <= 0.1%; the drop at rest: the kinetic energy at the end below 1e-3 of
-its largest value. The level set's own volume against the particles' is reported. Other
+the volume within 0.1%: the particles' volumes are constant, so their sum cannot drift, and
+the volume checked is the one inside the cap's level set at the end against the particles'
+(module cap_shape_reference: cap_level_set_volume_error); the drop at rest: the kinetic
+energy at the end below 1e-3 of its largest value. Other
 resolutions: --per-edge (benchmarks/cap_sweep.py runs 11, 16 and 21).
 """
 import math
@@ -62,9 +64,10 @@ def main():
     checks.at_most("|height error| " + tag, abs(record["height_error"]), 0.01)
     checks.at_most("|width error| " + tag, abs(record["width_error"]), 0.01)
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
-    # The particles' volumes are constant, so this cannot fail; the space they fill is the
-    # level-set volume and the interior density (relative_density.hpp), reported only.
-    checks.at_most("particle volume drift " + tag, abs(record["volume_drift"]), 0.001)
+    # The particles' volumes are constant, so their sum cannot drift: the space they fill is
+    # what is checked (the interior density, relative_density.hpp, is reported only).
+    checks.at_most("|level-set volume - particles' volume| / particles' " + tag,
+                   abs(record["level_set_volume_error"]), 0.001)
     checks.at_most("kinetic energy at the end / largest " + tag, ke[-1] / max(ke), 1e-3)
     finish(args, "cap_%g" % args.angle, record, checks)
 
