@@ -107,6 +107,11 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
              "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; particles whose cell is unbounded or "
              "reaches beyond two spacings get no target)");
+  add_boolean(v, "voronoi_volume_metric", false,
+              "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
+              "their own where the cell is unbounded or reaches beyond two spacings (the free surface, the walls): "
+              "the space the particles fill, which the sum of their constant volumes cannot show "
+              "(geometry/cells/voronoi_cell_volumes.hpp); measured at each step's pressure step");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
              "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
              "velocity); neumann_difference = Eq. 26 with the normal derivative taken as the difference of phi "
@@ -162,6 +167,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       steady_speed_(p.get<double>("steady_speed")),
       density_relaxation_(p.get<double>("density_relaxation")),
       voronoi_density_(p.get<std::string>("density_measure") == "voronoi"),
+      voronoi_volume_metric_(p.get<bool>("voronoi_volume_metric")),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
@@ -486,11 +492,17 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   const int n = ps.num_owned();
   std::vector<double> rho;
   std::vector<char> measured(n, 1);
-  if (voronoi_density_) {
+  std::vector<double> cell;
+  if (voronoi_density_ || voronoi_volume_metric_) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     const std::vector<Vec3> local(ps.position().begin(), ps.position().begin() + ps.num_local());
-    const std::vector<double> cell = voronoi_cell_volumes(local, n, 2.0 * h_max);
+    cell = voronoi_cell_volumes(local, n, 2.0 * sim.comm().max(h_max));
+    double filled = 0;
+    for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
+    voronoi_volume_ = sim.comm().sum(filled);
+  }
+  if (voronoi_density_) {
     rho.assign(n, 1.0);
     for (int p = 0; p < n; ++p) {
       measured[p] = cell[p] > 0;
@@ -583,6 +595,11 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   m.set("interior_density", interior_density_, "",
         "volume-weighted mean over the interior rows of the kernel number density relative to a lattice's "
         "(relative_density.hpp)");
+  if (voronoi_volume_metric_)  // NaN until the first pressure step has measured it
+    m.set("voronoi_volume", voronoi_volume_ > 0 ? voronoi_volume_ : std::numeric_limits<double>::quiet_NaN(),
+          "length^3",
+          "sum of the particles' Voronoi cell volumes (their own volume where the cell is unbounded), at the last "
+          "pressure step");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
   if (mirror_wall_rows_)

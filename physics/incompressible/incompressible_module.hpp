@@ -82,6 +82,8 @@ class IncompressibleModule : public Module {
   double steady_speed_;
   double density_relaxation_;  ///< beta (target_divergence)
   bool voronoi_density_;       ///< density_measure: voronoi
+  bool voronoi_volume_metric_;
+  double voronoi_volume_ = 0;  ///< the metric voronoi_volume (0: not measured yet)
   double interior_density_ = 1.0;
   bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
   MirroredWallRows mirrored_rows_;

@@ -2,7 +2,7 @@
 
 Limits (issue 3): the surge front Z = x/a within 5% of their table for T = t sqrt(2g/a) <= 3;
 the residual column height H = eta/(n^2 a) within 5% of their table for tau = t sqrt(g/a)
-<= 2; particle-volume drift <= 0.1%. Three resolutions (10, 16, 20 particles across a).
+<= 2; the Voronoi volume drift (verification_lib.voronoi_volume_drift) <= 0.1%. Three resolutions (10, 16, 20 particles across a).
 The module dam_break_reference measures Z and H every step (history.csv; its header says
 how); this driver interpolates that history linearly at the tables' times.
 """
@@ -13,7 +13,7 @@ import re
 import sys
 import time
 
-from verification_lib import Checks, arguments, finish, run, run_record
+from verification_lib import Checks, arguments, finish, run, run_record, voronoi_volume_drift
 from dam_break_common import FRONT_TABLE, HEIGHT_TABLE, MAX_DT_PER_SPACING, compare, read_history, resolution_overrides
 
 FRONT_T_MAX = 3.0
@@ -45,7 +45,7 @@ def run_case(args, n):
         wall = time.time() - started
         r = {"particles": particles, "steps": steps, "wall_seconds": wall,
              "seconds_per_particle_step": wall / max(1, particles * steps),
-             "volume_drift": (history[-1]["total_volume"] - history[0]["total_volume"]) / history[0]["total_volume"],
+             "voronoi_volume_drift": voronoi_volume_drift(history),
              "status": "failed", "error": errors[-1] if errors else str(failure)}
         print("%-12s FAILED at t = %g (T = %g): %s" % (label, history[-1]["time"], history[-1]["time_front"],
                                                       r["error"]))
@@ -88,5 +88,5 @@ for r in record["runs"]:
         checks.at_most("front Z rel. error, T <= 3 " + tag, r["front_max_relative_error"], LIMIT)
     if r["height_points"]:
         checks.at_most("column H rel. error, tau <= 2 " + tag, r["height_max_relative_error"], LIMIT)
-    checks.at_most("particle volume drift " + tag, abs(r["volume_drift"]), 1e-3)
+    checks.at_most("Voronoi volume drift " + tag, abs(r["voronoi_volume_drift"]), 1e-3)
 finish(args, "dam_break", record, checks)

@@ -83,6 +83,7 @@ modules:
   #    colliding close pairs (MPS-style, momentum-conserving, restitution 0.2, within
   #    0.6/0.7/0.8/0.9/1.0 spacings)                  4/2/5/4/3 of 8 against 3 of 8 (tried, not kept)
   incompressible:
+    voronoi_volume_metric: true   # the volume drift the driver checks
     pressure_prediction: zero
     velocity_smoothing: 0.5
     shifting: 5

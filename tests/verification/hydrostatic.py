@@ -2,16 +2,18 @@
 
 Limits (issue 3): pressure error against rho g (H - z) <= 1% (relative L2) at 20 particles
 over the height; max |v| < 1e-3 sqrt(g H); free-surface drift <= 1% of the spacing over
-10 sqrt(H/g); particle-volume drift <= 0.1%. Three resolutions for the convergence table.
+10 sqrt(H/g); the Voronoi volume drift (verification_lib.voronoi_volume_drift) <= 0.1%.
+Three resolutions for the convergence table.
 """
-from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record
+from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record, voronoi_volume_drift
 
 args = arguments(__doc__)
 spacings = [0.1, 0.05, 1.0 / 30]  # 10, 20, 30 cells over H = 1
 record = {"runs": []}
 for h in spacings:
-    summary, _ = run(args, "h%.4g" % h, {"scene.blocks.column.spacing": repr(h)})
+    summary, history = run(args, "h%.4g" % h, {"scene.blocks.column.spacing": repr(h)})
     r = run_record(summary)
+    r["voronoi_volume_drift"] = voronoi_volume_drift(history)
     r.update(spacing=h, layers_over_height=round(1.0 / h),
              pressure_error_l2=metric(summary, "pressure_error_l2"),
              speed_ratio_max=metric(summary, "speed_ratio_max"),
@@ -29,7 +31,7 @@ for r in record["runs"]:
     tag = "(%d layers)" % r["layers_over_height"]
     checks.at_most("max |v| / sqrt(gH) " + tag, r["speed_ratio_max"], 1e-3)
     checks.at_most("free-surface drift / spacing " + tag, r["surface_drift_max"], 0.01)
-    checks.at_most("particle volume drift " + tag, abs(r["volume_drift"]), 1e-3)
+    checks.at_most("Voronoi volume drift " + tag, abs(r["voronoi_volume_drift"]), 1e-3)
     # The free-surface particles are exactly the top node layer (corners and edges included).
     checks.at_most("free-surface particles - top layer " + tag,
                    abs(r["surface_particles"] - r["top_layer_particles"]), 0)

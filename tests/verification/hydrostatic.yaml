@@ -32,7 +32,8 @@ modules:
       tank: {type: box, min: [0, 0, 0], max: [0.5, 0.2, 2.0], boundary: free_slip}
   gravity:
     acceleration: [0, 0, -1]
-  incompressible: {}
+  incompressible:
+    voronoi_volume_metric: true   # the volume drift the driver checks
   hydrostatic_reference:
     height: 1.0
 output:

@@ -13,11 +13,11 @@ the flow does not vary along the plates, and 3 spacings is the narrowest period 
 takes (it must be at least the halo cutoff, 2.2 h (1 + neighbour skin 0.15) = 2.53 h).
 
 Limits (issue 3, item 3): relative L2 error of the streamwise particle velocity <= 1% at
-20 gaps; observed orders between successive resolutions >= 1.5 (2 expected); particle
-volume drift <= 0.1% at every resolution. Reported besides: the error of the smoothed
+20 gaps; observed orders between successive resolutions >= 1.5 (2 expected); the Voronoi
+volume drift (verification_lib.voronoi_volume_drift) <= 0.1% at every resolution. Reported besides: the error of the smoothed
 velocity v^h, the velocity across the flow, and the bulk-velocity error.
 """
-from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record
+from verification_lib import Checks, arguments, finish, metric, observed_orders, run, run_record, voronoi_volume_drift
 
 args = arguments(__doc__)
 gaps = [10, 20, 40]
@@ -34,8 +34,9 @@ for n in gaps:
         "scene.domain.max": "[%r, %r, 2]" % (width, width),
         "time.dt": dt_over_h2 * h * h,
     }
-    summary, _ = run(args, "n%d" % n, overrides)
+    summary, history = run(args, "n%d" % n, overrides)
     r = run_record(summary)
+    r["voronoi_volume_drift"] = voronoi_volume_drift(history)
     bulk = summary["metrics"]["bulk_velocity"]
     r.update(gaps=n, spacing=h, dt=dt_over_h2 * h * h,
              velocity_error_l2=metric(summary, "velocity_error_l2"),
@@ -55,6 +56,6 @@ checks.at_most("velocity relative L2 error at 20 gaps", at20["velocity_error_l2"
 for i, order in enumerate(record["velocity_orders"]):
     checks.at_least("observed order, %d -> %d gaps" % (gaps[i], gaps[i + 1]), order, 1.5)
 for r in record["runs"]:
-    checks.at_most("particle volume drift (%d gaps)" % r["gaps"], abs(r["volume_drift"]), 1e-3)
+    checks.at_most("Voronoi volume drift (%d gaps)" % r["gaps"], abs(r["voronoi_volume_drift"]), 1e-3)
     checks.at_least("min distance to a wall / spacing, no crossing (%d gaps)" % r["gaps"], r["min_wall_distance"], -1e-9)
 finish(args, "poiseuille", record, checks)

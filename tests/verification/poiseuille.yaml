@@ -41,7 +41,8 @@ modules:
       top: {type: plane, point: [0, 0, 1], normal: [0, 0, -1], boundary: no_slip}
   gravity:
     acceleration: [8, 0, 0]  # the driving force F per unit mass
-  incompressible: {}
+  incompressible:
+    voronoi_volume_metric: true   # the volume drift the driver checks
   poiseuille_reference:
     wall_normal: z
     lower_wall: 0.0

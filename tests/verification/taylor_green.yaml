@@ -28,7 +28,8 @@ time:
   dt: 0.00125
   step_control: fixed
 modules:
-  incompressible: {}
+  incompressible:
+    voronoi_volume_metric: true   # the volume drift the driver checks
   taylor_green_reference:
     amplitude: 1.0
 output:

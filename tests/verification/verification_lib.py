@@ -32,6 +32,16 @@ def arguments(description, flags=()):
     return parser.parse_args()
 
 
+def voronoi_volume_drift(history):
+    """The relative change of module incompressible's voronoi_volume (voronoi_volume_metric:
+    the sum of the particles' Voronoi cell volumes, their own where a cell is unbounded) from
+    the first row that has it to the last: whether the particles keep filling the space they
+    started in (the sum of their constant volumes cannot drift). NaN without two rows."""
+    values = [row["voronoi_volume"] for row in history
+              if "voronoi_volume" in row and math.isfinite(row["voronoi_volume"])]
+    return values[-1] / values[0] - 1 if len(values) >= 2 else float("nan")
+
+
 def surface_volume_drift(history):
     """The change of sphere_shape_reference's surface_volume_error from the first row of a
     history to the last: how much the volume inside the drop's level set drifted, relative
