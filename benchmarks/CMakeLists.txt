@@ -20,3 +20,7 @@ target_link_libraries(bench_output_cost PRIVATE ispg_framework ispg_warnings)
 # Free-surface detection: microseconds per particle on a jittered 50^3 cube, vs the neighbour search.
 add_executable(bench_free_surface_detection free_surface_detection.cpp)
 target_link_libraries(bench_free_surface_detection PRIVATE ispg_physics ispg_framework ispg_warnings)
+
+# Voronoi cell volumes (CGAL): microseconds per particle on a jittered 20^3 cube, vs a neighbour search.
+add_executable(bench_voronoi_cell_volumes voronoi_cell_volumes.cpp)
+target_link_libraries(bench_voronoi_cell_volumes PRIVATE ispg_geometry ispg_framework ispg_warnings)
