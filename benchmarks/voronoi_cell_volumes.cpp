@@ -9,32 +9,19 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <vector>
 
+#include "benchmarks/bench_support.hpp"
 #include "framework/neighbours/neighbour_search.hpp"
 #include "geometry/cells/voronoi_cell_volumes.hpp"
 
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using ispg::bench::seconds_since;
 
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::max(3, std::atoi(argv[1])) : 20;
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const double h = 1.0 / n;
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.1 * h, 0.1 * h);
-  std::vector<ispg::Vec3> x;
-  x.reserve(static_cast<std::size_t>(n) * n * n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        x.emplace_back((i + 0.5) * h + jitter(rng), (j + 0.5) * h + jitter(rng), (k + 0.5) * h + jitter(rng));
+  const std::vector<ispg::Vec3> x = ispg::bench::jittered_cube_lattice(n, 0.1);
 
   double best_search = 1e300, best_cells = 1e300;
   std::vector<double> cells;

@@ -207,7 +207,7 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   // what the interior gives off).
   // Measured on the cube of tests/verification/cube_to_sphere.yaml (level-set volume of
   // module sphere_shape_reference against the particles' at t = 3, 10 / 11 per edge):
-  // without the projection -0.35% / +6.44%; with it -1.11% / -1.83% (11: -0.03% at t = 1.5,
+  // without the projection -0.17% / +6.44%; with it -1.11% / -1.83% (11: -0.03% at t = 1.5,
   // then the surface layer grew from 554 to 602 particles and the volume fell); with it and
   // density_relaxation 0.02 on the Voronoi measure +0.37% / +0.52% (the measure alone at
   // 0.05: +0.39% / +1.36%, the radius spread 2.0% / 4.0%). It costs a second solve with the
@@ -225,14 +225,7 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   auto& field = ps.scalar(shift_potential_);
   std::copy(psi.begin(), psi.end(), field.begin());
   disc.update_ghosts(ps, {shift_potential_.index});
-  for (int p = 0; p < n; ++p) {
-    Vec3 move = shift[p] - gradient(shape, p, field);
-    const double h = ps.spacing()[p];
-    if (walls_ && (ps.flags()[p] & kWallContact)) move = walls_->tangential_part(ps.position()[p], h, move);
-    const double limit = 0.1 * h;
-    if (move.norm() > limit) move *= limit / move.norm();
-    shift[p] = move;
-  }
+  for (int p = 0; p < n; ++p) shift[p] = bound_shift(ps, walls_, shift_, p, shift[p] - gradient(shape, p, field));
 }
 
 IncompressibleModule::~IncompressibleModule() = default;
@@ -496,8 +489,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   if (voronoi_density_ || voronoi_volume_metric_) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
-    const std::vector<Vec3> local(ps.position().begin(), ps.position().begin() + ps.num_local());
-    cell = voronoi_cell_volumes(local, n, 2.0 * sim.comm().max(h_max));
+    cell = voronoi_cell_volumes(ps.position(), n, 2.0 * sim.comm().max(h_max));  // owned and ghosts
     double filled = 0;
     for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);

@@ -176,13 +176,19 @@ std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& f, con
       const Vec3 m = surface_normal_near.normalized();
       d -= d.dot(m) * m;
     }
-    if (walls && (ps.flags()[j] & kWallContact))
-      d = settings.leave_walls ? walls->remove_inflow(ps.position()[j], h, d) : walls->tangential_part(ps.position()[j], h, d);
-    const double limit = 0.1 * h;
-    if (d.norm() > limit) d *= limit / d.norm();
-    shift[j] = d;
+    shift[j] = bound_shift(ps, walls, settings, j, d);
   }
   return shift;
+}
+
+Vec3 bound_shift(const ParticleSet& ps, const WallsModule* walls, const ParticleShiftSettings& settings, int j,
+                 Vec3 d) {
+  const double h = ps.spacing()[j];
+  if (walls && (ps.flags()[j] & kWallContact))
+    d = settings.leave_walls ? walls->remove_inflow(ps.position()[j], h, d) : walls->tangential_part(ps.position()[j], h, d);
+  const double limit = 0.1 * h;
+  if (d.norm() > limit) d *= limit / d.norm();
+  return d;
 }
 
 void take_fields_at_shift(ParticleSet& ps, const ShapeFunctionTable& shape, const std::vector<Vec3>& V,

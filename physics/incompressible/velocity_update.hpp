@@ -104,4 +104,10 @@ void take_fields_at_shift(ParticleSet& particles, const ShapeFunctionTable& shap
 std::vector<Vec3> particle_shift(const Simulation& sim, const FlowFields& fields, const WallsModule* walls,
                                  const ParticleShiftSettings& shift, const std::vector<Vec3>& velocity);
 
+/// The last bounds of particle_shift on owned particle j's shift d: a wall particle keeps its
+/// part along the walls (or, with settings.leave_walls, all but its part into them), and a
+/// shift is at most 0.1 h. The shift projection applies them again to the projected shift.
+Vec3 bound_shift(const ParticleSet& particles, const WallsModule* walls, const ParticleShiftSettings& settings,
+                 int j, Vec3 d);
+
 }  // namespace ispg
