@@ -13,11 +13,11 @@ inline double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// The cell centres of an n^3 lattice of spacing 1/n filling the unit cube, each moved by a
-/// uniform random amount in [-jitter, jitter] spacings along each axis (seed 7).
-inline std::vector<Vec3> jittered_cube_lattice(int n, double jitter) {
+/// The cell centres of an n^3 lattice of spacing 1/n filling the unit cube, x fastest, each
+/// moved by a uniform random amount in [-jitter, jitter] spacings along each axis (drawn
+/// from rng in that order).
+inline std::vector<Vec3> jittered_cube_lattice(int n, double jitter, std::mt19937& rng) {
   const double h = 1.0 / n;
-  std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset(-jitter * h, jitter * h);
   std::vector<Vec3> x;
   x.reserve(static_cast<std::size_t>(n) * n * n);

@@ -23,6 +23,7 @@
 #include <ctime>
 #include <vector>
 
+#include "benchmarks/bench_support.hpp"
 #include "framework/neighbours/cell_sort.hpp"
 #include "framework/neighbours/neighbour_search.hpp"
 #include "framework/particles/particle_set.hpp"
@@ -48,15 +49,7 @@ std::vector<Vec3> random_cloud(int n, std::mt19937& rng) {
 // The largest m^3 <= n lattice points, x fastest (the natural generation order).
 std::vector<Vec3> jittered_lattice(int n, std::mt19937& rng) {
   const int m = static_cast<int>(std::floor(std::cbrt(static_cast<double>(n)) + 1e-9));
-  const double h = 1.0 / m;
-  std::uniform_real_distribution<double> jitter(-0.25 * h, 0.25 * h);
-  std::vector<Vec3> x;
-  x.reserve(static_cast<std::size_t>(m) * m * m);
-  for (int k = 0; k < m; ++k)
-    for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        x.emplace_back((i + 0.5) * h + jitter(rng), (j + 0.5) * h + jitter(rng), (k + 0.5) * h + jitter(rng));
-  return x;
+  return ispg::bench::jittered_cube_lattice(m, 0.25, rng);
 }
 
 struct Timing {

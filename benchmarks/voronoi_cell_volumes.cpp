@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "benchmarks/bench_support.hpp"
@@ -21,7 +22,8 @@ int main(int argc, char** argv) {
   const int n = argc > 1 ? std::max(3, std::atoi(argv[1])) : 20;
   const int repetitions = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const double h = 1.0 / n;
-  const std::vector<ispg::Vec3> x = ispg::bench::jittered_cube_lattice(n, 0.1);
+  std::mt19937 rng(7);
+  const std::vector<ispg::Vec3> x = ispg::bench::jittered_cube_lattice(n, 0.1, rng);
 
   double best_search = 1e300, best_cells = 1e300;
   std::vector<double> cells;
