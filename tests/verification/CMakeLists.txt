@@ -2,6 +2,12 @@
 # test `verification.<name>` runs tests/verification/<name>.py, which runs the case file
 # <name>.yaml at several resolutions, asserts the limits, and writes its summary.json
 # (errors, orders, particle counts, steps, wall seconds) to build/verification/<name>/.
+# Debian's interpreter, which has the numpy and h5py that scripts/install_dependencies.sh
+# installs (cube_to_sphere.py reads its snapshots with them), unless one is given; another
+# python3 earlier on the PATH (a user's virtual environment) may lack them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 function(ispg_verification name)
   add_test(NAME verification.${name}
@@ -28,8 +34,12 @@ ispg_verification(taylor_green)
 ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
-# The same runs with the volume check (cube_to_sphere.py --check-volume), pending: the drop
-# ends 0.01-0.61% off the particles' volume, within 0.1% at 12 per edge only (README).
+# The volume measure of its volume check against exact values (numpy only, 2 s).
+add_test(NAME unit.surface_particle_volume
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_particle_volume.py)
+set_tests_properties(unit.surface_particle_volume PROPERTIES LABELS unit)
+# The same runs with the volume check (cube_to_sphere.py --check-volume), pending: the
+# volume inside the outer particles ends 2.5-4.0% short (README).
 add_test(NAME verification.cube_to_sphere_volume
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.py --ispg $<TARGET_FILE:ispg>
                  --case ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.yaml --out ${PROJECT_BINARY_DIR}/verification/cube_to_sphere_volume
