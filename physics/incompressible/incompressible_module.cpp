@@ -211,7 +211,13 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   // then the surface layer grew from 554 to 602 particles and the volume fell); with it and
   // density_relaxation 0.02 on the Voronoi measure +0.37% / +0.52% (the measure alone at
   // 0.05: +0.39% / +1.36%, the radius spread 2.0% / 4.0%). It costs a second solve with the
-  // pressure step's matrix.
+  // pressure step's matrix. The volume inside the outer particles, a measure that needs no
+  // surface convention (tests/verification/surface_particle_volume.py), says more: the case
+  // with the projection and the Voronoi measure ends -3.95% / -2.69%, and a cube in a
+  // straining flow without surface tension (10 per edge, t = 0.4) loses 2.39% with the
+  // projection and gains 0.57% without it, because psi = 0 at the free surface moves the
+  // surface particles along their normals (benchmarks/results/
+  // cube-volume-outer-particles-26ed8fa.txt).
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();

@@ -2,24 +2,69 @@
 
 Limits (issue 4): at the end, the spread of the surface radius about the centroid,
 (max - min) / R with R the radius of a sphere of the drop's volume, at most 2%; the volume
-drift at most 0.1%. The particles' volumes are constant, so their sum cannot drift; the
-volume measured is the one inside the level set (at half the colour's plateau), at the end,
-against the particles' volume, less the same measure's reading on the lattice ball (its bias
-on a cut lattice, +0.06% to +0.67%). That check runs only with --check-volume (the pending
-test verification.cube_to_sphere_volume): the drop ends 0.01-0.61% off (README), within
-0.1% at 12 per edge only. The surface
-is the level set of the particles' colour function (module sphere_shape_reference, whose header says how and why); the test also
-records that spread for a lattice ball of the same volume and spacing (the measure's floor
-on a cut lattice), the kinetic energy at the end and the Laplace pressure of the sphere.
+drift at most 0.1%. The surface is the level set of the particles' colour (module
+sphere_shape_reference, whose header says how and why); the test also records that spread
+for a lattice ball of the same volume and spacing (the measure's floor on a cut lattice),
+the kinetic energy at the end and the Laplace pressure of the sphere.
 Four resolutions, 8, 10, 11 and 12 particles per edge (512 to 1728 particles; 11 is the
 paper's solder cube); the spread limit applies from 10 up, the coarse run is for the table
 (there the lattice ball itself reads 6%).
-"""
-import math
 
+The volume. The particles' volumes are constant, so their sum cannot drift; what can is
+the space they fill. The check (only with --check-volume: the pending test
+verification.cube_to_sphere_volume, which the runs fail, README) is on the volume inside
+the surface through the outer particles' centres (surface_particle_volume.py): a material
+surface, exact at the start (the box of the outer centres), read within 1e-4 on the exact
+flow map of a harmonic potential (unit.surface_particle_volume), from the first snapshot
+to the last. Also recorded, not checked: the volume inside the colour's level set against
+the particles' volume, on the run (at the end), on the lattice ball, and on a body of
+exactly the particles' volume arranged as a relaxed cube's particles are (the lattice
+carried by that harmonic flow, through an ispg run of one step on the body written as a
+snapshot). That last reading is how far the level set alone is off on such a body: it is
+why the level set cannot check the volume to 0.1% at these resolutions.
+"""
+import glob
+import math
+import os
+
+import h5py
+import numpy as np
+
+from surface_particle_volume import enclosed_volume, face_grid_folds, face_grids, harmonic_flow
 from verification_lib import Checks, arguments, finish, metric, run, run_record
 
 EDGE = 1.0
+HARMONIC_FLOW_DURATION = 0.2  # the flow's time that rounds the unit cube most (outer radii spread 11%)
+
+
+def snapshot(path):
+    """Positions of a particle snapshot in global-id order, and its time."""
+    with h5py.File(path, "r") as f:
+        order = np.argsort(f["fields/global_id"][:])
+        return f["fields/position"][:][order], float(f.attrs["time"])
+
+
+def surface_particle_drift(out):
+    """Volume inside the outer particles at the last snapshot over the first, minus 1, the
+    last snapshot's time, and the folded quadrilaterals of the outer grid then."""
+    files = sorted(glob.glob(os.path.join(out, "particles", "step_*.h5")))
+    first, _ = snapshot(files[0])
+    last, time = snapshot(files[-1])
+    faces = face_grids(first)
+    return enclosed_volume(last, faces) / enclosed_volume(first, faces) - 1, time, face_grid_folds(last, faces)
+
+
+def harmonic_body(path, n):
+    """Writes the cube lattice of n per edge carried by the harmonic flow (volume kept
+    exactly) as a particle snapshot."""
+    h = EDGE / n
+    axis = (np.arange(n) + 0.5) * h - 0.5 * EDGE
+    cube = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with h5py.File(path, "w") as f:
+        f["fields/position"] = harmonic_flow(cube, HARMONIC_FLOW_DURATION)
+        f["fields/volume"] = np.full(len(cube), h ** 3)
+
 
 args = arguments(__doc__, [("--check-volume", "also check the volume drift (pending)")])
 record = {"runs": []}
@@ -34,7 +79,18 @@ for n in (8, 10, 11, 12):
         "scene.blocks.cube.spacing": repr(h),
         "scene.blocks.cube.shape": "sphere", "scene.blocks.cube.center": "[0,0,0]",
         "scene.blocks.cube.radius": repr(radius), "time.end_time": repr(1e-9)})
+    body = os.path.join(args.out, "harmonic_n%d" % n, "body.h5")
+    harmonic_body(body, n)
+    # Its outer layer is crowded (the flow does not rearrange it): the one step's MLS fits
+    # there have reciprocal conditions down to 0.009, below the case's bound.
+    harmonic, _ = run(args, "harmonic_n%d" % n, {
+        "scene.blocks.cube.shape": "file", "scene.blocks.cube.file": body, "time.end_time": repr(1e-9),
+        "discretization.min_reciprocal_condition": "1e-6"})
+    drift, drift_time, folds = surface_particle_drift(os.path.join(args.out, "n%d" % n))
     r.update(per_edge=n,
+             surface_particle_volume_drift=drift, surface_particle_volume_time=drift_time,
+             surface_particle_grid_folds=folds,
+             harmonic_body_surface_volume_error=metric(harmonic, "surface_volume_error"),
              surface_radius_spread=metric(summary, "surface_radius_spread"),
              surface_radius_mean=metric(summary, "surface_radius_mean"),
              initial_surface_radius_spread=history[0]["surface_radius_spread"],
@@ -47,15 +103,19 @@ for n in (8, 10, 11, 12):
              end_time=history[-1]["time"])
     record["runs"].append(r)
     print("n%d: radius spread %.4f (start %.4f, lattice ball %.4f), mean radius / R %.4f, Laplace %+.3f%%, "
-          "kinetic energy at the end %.3g; level-set volume against the particles' %+.3f%% (lattice ball %+.3f%%)" %
+          "kinetic energy at the end %.3g; volume inside the outer particles %+.3f%% (t = %.2f, %d folds); "
+          "level-set volume against the particles' %+.3f%% (lattice ball %+.3f%%, exact-volume harmonic body %+.3f%%)" %
           (n, r["surface_radius_spread"], r["initial_surface_radius_spread"], r["lattice_ball_surface_radius_spread"],
-           r["surface_radius_mean"], 100 * r["laplace_error"], r["kinetic_energy_end"], 100 * r["surface_volume_error"],
-           100 * r["lattice_ball_surface_volume_error"]))
+           r["surface_radius_mean"], 100 * r["laplace_error"], r["kinetic_energy_end"],
+           100 * r["surface_particle_volume_drift"], r["surface_particle_volume_time"], r["surface_particle_grid_folds"],
+           100 * r["surface_volume_error"], 100 * r["lattice_ball_surface_volume_error"],
+           100 * r["harmonic_body_surface_volume_error"]))
     tag = "(%d per edge)" % n
     checks.at_least("simulated time " + tag, r["end_time"], 3.0 - 1e-9)
     if args.check_volume:
-        checks.at_most("|volume drift| inside the level set, against the lattice ball " + tag,
-                       abs(r["surface_volume_error"] - r["lattice_ball_surface_volume_error"]), 1e-3)
+        checks.at_most("|volume drift| inside the outer particles " + tag, abs(r["surface_particle_volume_drift"]), 1e-3)
+        checks.at_most("folded quadrilaterals of the outer particles' grid (the measure's premise) " + tag,
+                       r["surface_particle_grid_folds"], 0)
     if n >= 10:
         checks.at_most("surface radius spread / R at the end " + tag, r["surface_radius_spread"], 0.02)
 finish(args, "cube_to_sphere", record, checks)
