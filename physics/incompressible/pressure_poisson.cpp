@@ -22,6 +22,45 @@ PressurePoisson::~PressurePoisson() = default;
 namespace {
 enum class RowKind { interior, dirichlet, wall, mirrored_wall, pinned };
 
+// The linear-basis shape functions at points[p] for the owned particles with rows[p], on
+// the candidate nodes of row p of `lap` (entry for entry): the difference form of the
+// Neumann rows (header). row[p] indexes `table`, or is -1 where the row keeps the
+// gradient form: a point with no node in its support (above a lone wall particle, in the
+// gas) has no values that sum to one.
+void offset_point_table(Simulation& sim, const ShapeFunctionTable& lap, const std::vector<char>& rows,
+                        const std::vector<Vec3>& points, ShapeFunctionTable& table, std::vector<int>& row) {
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  row.assign(n, -1);
+  std::vector<Vec3> at;
+  std::vector<GlobalId> ids;
+  NeighbourList candidates;
+  for (int p = 0; p < n; ++p) {
+    if (!rows[p]) continue;
+    row[p] = static_cast<int>(at.size());
+    at.push_back(points[p]);
+    ids.push_back(ps.global_id()[p]);
+    candidates.neighbours.insert(candidates.neighbours.end(), lap.nodes.begin() + lap.begin(p),
+                                 lap.nodes.begin() + lap.end(p));
+    candidates.offsets.push_back(static_cast<int>(candidates.neighbours.size()));
+  }
+  MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Linear, 0));
+  run_on_every_rank([&] { mls.compute(ps.position(), disc.node_support(Basis::Linear), at, candidates, table, &ids); },
+                    sim.comm());
+  for (int p = 0; p < n; ++p) {
+    if (row[p] < 0) continue;
+    const int q = row[p];
+    double sum = 0;
+    bool finite = true;
+    for (int k = table.begin(q); k < table.end(q); ++k) {
+      finite = finite && std::isfinite(table.value[k]);
+      sum += table.value[k];
+    }
+    if (!finite || std::abs(sum - 1) > 1e-6) row[p] = -1;
+  }
+}
+
 Teuchos::ParameterList solver_defaults() {
   Teuchos::ParameterList defaults;
   defaults.set("solver", std::string("gmres"));
@@ -83,52 +122,22 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
     matrix_ = std::make_unique<DistributedMatrix>(make_collocation_matrix(sim.comm().raw(), ps, lap));
     pattern_version_ = disc.pattern_version();
   }
-  const auto& wall_normal = walls ? ps.vector(walls->wall_normal_field()) : V;  // unused without walls
   // The difference form of Eq. 26 (header): the shape functions at x_I + delta h_I n_w.
-  ShapeFunctionTable inward;
-  std::vector<int> inward_row(n, -1);
+  wall_normal_ = walls ? &ps.vector(walls->wall_normal_field()) : nullptr;
+  inward_row_.assign(n, -1);
   if (wall_row_offset_ > 0 && walls) {
-    std::vector<Vec3> points;
-    std::vector<GlobalId> ids;
-    NeighbourList rows;
+    std::vector<Vec3> points(n);
+    std::vector<char> rows(n);
     for (int p = 0; p < n; ++p) {
-      if (kind[p] != RowKind::wall) continue;
-      inward_row[p] = static_cast<int>(points.size());
-      points.push_back(ps.position()[p] + wall_row_offset_ * h[p] * wall_normal[p]);
-      ids.push_back(ps.global_id()[p]);
-      rows.neighbours.insert(rows.neighbours.end(), lap.nodes.begin() + lap.begin(p), lap.nodes.begin() + lap.end(p));
-      rows.offsets.push_back(static_cast<int>(rows.neighbours.size()));
+      rows[p] = kind[p] == RowKind::wall;
+      if (rows[p]) points[p] = ps.position()[p] + wall_row_offset_ * h[p] * (*wall_normal_)[p];
     }
-    MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Linear, 0));
-    run_on_every_rank([&] { mls.compute(ps.position(), disc.node_support(Basis::Linear), points, rows, inward, &ids); },
-                      sim.comm());
-    // A guard: a point with no node in its support (above a lone wall particle, in the
-    // gas) has no values that sum to one; its row keeps the gradient form.
-    for (int p = 0; p < n; ++p) {
-      if (inward_row[p] < 0) continue;
-      const int q = inward_row[p];
-      double sum = 0;
-      bool finite = true;
-      for (int k = inward.begin(q); k < inward.end(q); ++k) {
-        finite = finite && std::isfinite(inward.value[k]);
-        sum += inward.value[k];
-      }
-      if (!finite || std::abs(sum - 1) > 1e-6) inward_row[p] = -1;
-    }
+    offset_point_table(sim, lap, rows, points, inward_, inward_row_);
   }
-  fill_collocation_matrix(*matrix_, ps, lap, [&](int p, int k) {
-    switch (kind[p]) {
-      case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
-      case RowKind::wall:
-        if (inward_row[p] >= 0)  // the candidate lists are the same, entry for entry
-          return (inward.value[inward.begin(inward_row[p]) + (k - lap.begin(p))] - lap.value[k]) / wall_row_offset_;
-        return h[p] * wall_normal[p].dot(lap.gradient[k]);
-      case RowKind::mirrored_wall: return h[p] * h[p] * mirrored->laplacian(k);
-      case RowKind::dirichlet: return lap.value[k];
-      case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;
-    }
-    return 0.0;
-  });
+  row_kind_.resize(n);
+  for (int p = 0; p < n; ++p) row_kind_[p] = static_cast<char>(kind[p]);
+  mirrored_ = mirrored;
+  fill_collocation_matrix(*matrix_, ps, lap, [&](int p, int k) { return row_coefficient(ps, lap, p, k); });
 
   const auto& pressure = ps.pressure();
   const auto& p_fs = ps.scalar(f.surface_pressure);
@@ -155,7 +164,7 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
         b[p] = h[p] * h[p] * rho / dt * source;
         break;
       }
-      case RowKind::wall: b[p] = h[p] * rho / dt * wall_normal[p].dot(interpolate(shape, p, V)); break;
+      case RowKind::wall: b[p] = h[p] * rho / dt * (*wall_normal_)[p].dot(interpolate(shape, p, V)); break;
       case RowKind::dirichlet: b[p] = p_fs[p] - p_interp[p] + mu * divergence_star[p]; break;
       case RowKind::pinned: b[p] = 0.0; break;
     }
@@ -203,6 +212,79 @@ bool PressurePoisson::solve_projection(Simulation& sim, const std::vector<double
   const Teuchos::ParameterList defaults = solver_defaults();
   psi.resize(n);
   sim.record_solve(sim.solver(solver_name_, defaults).solve(*matrix_, b, psi));
+  return true;
+}
+
+double PressurePoisson::row_coefficient(const ParticleSet& ps, const ShapeFunctionTable& lap, int p, int k) const {
+  const auto& h = ps.spacing();
+  switch (static_cast<RowKind>(row_kind_[p])) {
+    case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
+    case RowKind::wall:
+      if (inward_row_[p] >= 0)  // the candidate lists are the same, entry for entry
+        return (inward_.value[inward_.begin(inward_row_[p]) + (k - lap.begin(p))] - lap.value[k]) / wall_row_offset_;
+      return h[p] * (*wall_normal_)[p].dot(lap.gradient[k]);
+    case RowKind::mirrored_wall: return h[p] * h[p] * mirrored_->laplacian(k);
+    case RowKind::dirichlet: return lap.value[k];
+    case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;
+  }
+  return 0.0;
+}
+
+bool PressurePoisson::solve_projection_closed_surface(Simulation& sim, const ShapeFunctionTable& lap,
+                                                      const std::vector<Vec3>& surface_normal,
+                                                      const std::vector<double>& divergence, std::vector<double>& psi) {
+  if (!matrix_ || last_pinned_) return false;
+  auto& ps = sim.particles();
+  auto& disc = sim.discretization();
+  const int n = ps.num_owned();
+  const auto& h = ps.spacing();
+  if (!closed_matrix_ || closed_pattern_version_ != disc.pattern_version()) {
+    closed_matrix_ = std::make_unique<DistributedMatrix>(make_collocation_matrix(sim.comm().raw(), ps, lap));
+    closed_pattern_version_ = disc.pattern_version();
+  }
+  // The free-surface rows become no-flux rows, in the walls' difference form over
+  // wall_row_offset spacings into the liquid (the gradient form without it).
+  ShapeFunctionTable inside;
+  std::vector<int> inside_row(n, -1);
+  const double offset = wall_row_offset_ > 0 ? wall_row_offset_ : 1.0;
+  {
+    std::vector<Vec3> points(n);
+    std::vector<char> rows(n);
+    for (int p = 0; p < n; ++p) {
+      rows[p] = static_cast<RowKind>(row_kind_[p]) == RowKind::dirichlet;
+      if (rows[p]) points[p] = ps.position()[p] - offset * h[p] * surface_normal[p];
+    }
+    offset_point_table(sim, lap, rows, points, inside, inside_row);
+  }
+  // The closed problem's null space (a constant psi) is removed by fixing psi at the
+  // continuity particle of smallest global id.
+  long long smallest = std::numeric_limits<long long>::max();
+  for (int p = 0; p < n; ++p)
+    if (continuity_row_[p]) smallest = std::min<long long>(smallest, ps.global_id()[p]);
+  const long long pinned_id = -sim.comm().max(-smallest);
+  fill_collocation_matrix(*closed_matrix_, ps, lap, [&](int p, int k) {
+    if (ps.global_id()[p] == pinned_id) return ps.global_id()[lap.nodes[k]] == pinned_id ? 1.0 : 0.0;
+    if (static_cast<RowKind>(row_kind_[p]) != RowKind::dirichlet) return row_coefficient(ps, lap, p, k);
+    if (inside_row[p] >= 0)
+      return (inside.value[inside.begin(inside_row[p]) + (k - lap.begin(p))] - lap.value[k]) / offset;
+    return -h[p] * surface_normal[p].dot(lap.gradient[k]);
+  });
+  // No flux through the surface or the walls: the sources must sum to zero (Gauss), and
+  // what the shift's divergence does not balance inside is spread over the continuity
+  // particles (a uniform dilation) instead of landing on the pinned one.
+  double sum = 0, volume = 0;
+  for (int p = 0; p < n; ++p) {
+    if (!continuity_row_[p]) continue;
+    sum += ps.volume()[p] * divergence[p];
+    volume += ps.volume()[p];
+  }
+  const double mean = sim.comm().sum(sum) / sim.comm().sum(volume);
+  std::vector<double> b(n, 0.0);
+  for (int p = 0; p < n; ++p)
+    if (continuity_row_[p] && ps.global_id()[p] != pinned_id) b[p] = h[p] * h[p] * (divergence[p] - mean);
+  const Teuchos::ParameterList defaults = solver_defaults();
+  psi.resize(n);
+  sim.record_solve(sim.solver(solver_name_, defaults).solve(*closed_matrix_, b, psi));
   return true;
 }
 

@@ -73,6 +73,7 @@
 namespace ispg {
 
 class MirroredWallRows;
+class ParticleSet;
 class Simulation;
 class WallsModule;
 
@@ -116,7 +117,26 @@ class PressurePoisson {
   /// is, when there was no run or the last one had no Dirichlet row (phi pinned at a particle).
   bool solve_projection(Simulation& sim, const std::vector<double>& divergence, std::vector<double>& psi);
 
+  /// As solve_projection, with the free surface closed: its rows become no-flux rows
+  /// -n . grad psi = 0 (n the outward normals, per owned particle; the walls' difference
+  /// form when the walls use it), so that the projected field moves no volume through the
+  /// free surface either. The continuity sources lose their volume-weighted mean (the
+  /// closed problem's compatibility) and psi is fixed at one continuity particle.
+  bool solve_projection_closed_surface(Simulation& sim, const ShapeFunctionTable& laplacian,
+                                       const std::vector<Vec3>& surface_normal, const std::vector<double>& divergence,
+                                       std::vector<double>& psi);
+
  private:
+  /// Coefficient k of row p of the last run's matrix (row_kind_, inward_, mirrored_).
+  double row_coefficient(const ParticleSet& particles, const ShapeFunctionTable& laplacian, int p, int k) const;
+
+  std::vector<char> row_kind_;        ///< per owned particle of the last run: its RowKind
+  ShapeFunctionTable inward_;         ///< the wall rows' difference-form points (Eq. 26)
+  std::vector<int> inward_row_;       ///< per owned particle: its row of inward_, or -1
+  const std::vector<Vec3>* wall_normal_ = nullptr;
+  const MirroredWallRows* mirrored_ = nullptr;
+  std::unique_ptr<DistributedMatrix> closed_matrix_;  ///< solve_projection_closed_surface's
+  long closed_pattern_version_ = -1;
   std::vector<char> continuity_row_;  ///< per owned particle of the last run: an interior or mirrored row
   bool last_pinned_ = true;
   std::string solver_name_;
