@@ -61,6 +61,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
               "lap psi = div delta r, solved on the pressure step's matrix (psi = 0 at the free surface, no flux "
               "through walls), so that the shift moves particles like an incompressible flow and changes no volume "
               "(incompressible_module.cpp: project_shift says why)");
+  add_choice(v, "shift_projection_surface", "open", {"open", "closed"},
+             "The shift projection's free-surface rows: open (psi = 0, the surface moves to take up the "
+             "interior's divergence) or closed (no flux, n . grad psi = 0: the shift moves no volume through "
+             "the surface; pressure_poisson.hpp: solve_projection_closed_surface)");
   add_boolean(v, "shift_correction", false,
               "A shifted particle takes the velocity and pressure of the point it is shifted to (first-order "
               "Taylor correction; velocity_update.hpp); false: it keeps its own");
@@ -107,6 +111,14 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
              "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; particles whose cell is unbounded or "
              "reaches beyond two spacings get no target)");
+  add_choice(v, "volume_constraint", "none", {"none", "surface_mesh"},
+             "surface_mesh: each step the moves of the particles on the body's surface (the boundary of their alpha "
+             "complex) get one common normal offset so that the surface encloses what it did at the first step "
+             "(volume_constraint.hpp says why and what it measured); a free body only (not with walls)");
+  add_real(v, "volume_constraint_relaxation", 0.1, "",
+           "The fraction of the gap between the body surface's volume and the first step's that volume_constraint "
+           "closes per step, on top of keeping the volume through the move (volume_constraint.hpp)",
+           0.0, 1.0);
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
               "their own where the cell is unbounded or reaches beyond two spacings (the free surface, the walls): "
@@ -168,7 +180,10 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       density_relaxation_(p.get<double>("density_relaxation")),
       voronoi_density_(p.get<std::string>("density_measure") == "voronoi"),
       voronoi_volume_metric_(p.get<bool>("voronoi_volume_metric")),
+      volume_constraint_(p.get<std::string>("volume_constraint") == "surface_mesh"),
+      volume_relaxation_(p.get<double>("volume_constraint_relaxation")),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
+      closed_shift_projection_(p.get<std::string>("shift_projection_surface") == "closed"),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
       sheet_on_wall_(p.sublist("free_surface").get<bool>("sheet_on_wall")),
@@ -218,6 +233,11 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   // projection and gains 0.57% without it, because psi = 0 at the free surface moves the
   // surface particles along their normals (benchmarks/results/
   // cube-volume-outer-particles-26ed8fa.txt).
+  // shift_projection_surface: closed makes the free-surface rows no-flux rows instead, so the
+  // projected shift moves no volume through the surface: the straining cube then gains
+  // 0.61% (0.57% without the projection: what is left is the flow's), but the cube relaxing
+  // under surface tension ends at -3.54% / -3.56% (10 / 11 per edge, against -3.95% /
+  // -2.69% open): its loss is the velocity's, not the shift's (volume_constraint.hpp).
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
@@ -227,11 +247,22 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   const auto& shape = disc.shape_functions(ps, 1);
   std::vector<double> source(n), psi(n, 0.0);
   for (int p = 0; p < n; ++p) source[p] = divergence(shape, p, d);
-  if (!pressure_.solve_projection(sim, source, psi)) return;
+  const bool solved = closed_shift_projection_
+                          ? pressure_.solve_projection_closed_surface(sim, *lap_, ps.vector(fields_.surface_normal),
+                                                                      source, psi)
+                          : pressure_.solve_projection(sim, source, psi);
+  if (!solved) return;
   auto& field = ps.scalar(shift_potential_);
   std::copy(psi.begin(), psi.end(), field.begin());
   disc.update_ghosts(ps, {shift_potential_.index});
-  for (int p = 0; p < n; ++p) shift[p] = bound_shift(ps, walls_, shift_, p, shift[p] - gradient(shape, p, field));
+  const auto& normal = ps.vector(fields_.surface_normal);
+  for (int p = 0; p < n; ++p) {
+    Vec3 delta = shift[p] - gradient(shape, p, field);
+    // Closed: the rows hold the no-flux condition at a point inside (or on the Laplacian's
+    // table); the surface particles' shift stays tangential as before the projection.
+    if (closed_shift_projection_ && dirichlet_[p]) delta -= delta.dot(normal[p]) * normal[p];
+    shift[p] = bound_shift(ps, walls_, shift_, p, delta);
+  }
 }
 
 IncompressibleModule::~IncompressibleModule() = default;
@@ -242,6 +273,9 @@ void IncompressibleModule::initialise(Simulation& sim) {
   if (remove_net_force_) net_force_directions_ = walls_ ? walls_->free_translations() : Mat3(Mat3::Identity());
   prediction_.set_net_force_directions(net_force_directions_);
   if (sim.material().density <= 0) throw InputError("module incompressible needs material.density > 0");
+  if (volume_constraint_ && walls_)
+    throw InputError("modules.incompressible.volume_constraint: surface_mesh is for a free body; with walls the "
+                     "body's surface includes the wetted wall, through which no volume flows (volume_constraint.hpp)");
 }
 
 namespace {
@@ -478,10 +512,23 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       for (int p = 0; p < n; ++p) div[p] = divergence(shape, p, ps.vector(fields_.velocity_coefficient));
       break;
     }
-    case Stage::Move:
+    case Stage::Move: {
+      std::function<void(std::vector<Vec3>&)> adjust;
+      if (volume_constraint_)
+        adjust = [this, &sim](std::vector<Vec3>& move) {
+          const auto& particles = sim.particles();
+          double h = 0;
+          for (int p = 0; p < particles.num_owned(); ++p) h = std::max(h, particles.spacing()[p]);
+          last_volume_constraint_ =
+              constrain_surface_volume(sim.comm(), particles.position(), sim.comm().max(h), volume_target_,
+                                       volume_relaxation_, move);
+          if (!last_volume_constraint_.applied) ++volume_constraint_skipped_;
+          if (volume_target_ == 0 && last_volume_constraint_.applied) volume_target_ = last_volume_constraint_.volume;
+        };
       max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_,
-                                  alpha_ < 1.0 || smoothing_ > 0, walls_, shift_, smoothing_linear_exact_);
+                                  alpha_ < 1.0 || smoothing_ > 0, walls_, shift_, smoothing_linear_exact_, adjust);
       break;
+    }
     default: break;
   }
 }
@@ -599,6 +646,16 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
           "sum of the particles' Voronoi cell volumes (their own volume where the cell is unbounded), at the last "
           "pressure step");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
+  if (volume_constraint_) {
+    m.set("volume_constraint_offset", last_volume_constraint_.offset, "length",
+          "the last step's common normal offset of the free surface (volume_constraint.hpp)");
+    m.set("surface_mesh_volume", last_volume_constraint_.volume, "length^3",
+          "volume inside the particles' body surface (closed_surface_mesh.hpp), before the last move");
+    m.set("surface_mesh_points", double(last_volume_constraint_.surface_points), "",
+          "particles on the body surface at the last move");
+    m.set("volume_constraint_skipped", double(volume_constraint_skipped_), "",
+          "steps whose surface gave no offset (not constrained)");
+  }
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
   if (mirror_wall_rows_)
     m.set("mirrored_wall_rows", double(last_pressure_.mirrored_wall_rows), "",

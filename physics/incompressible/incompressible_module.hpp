@@ -30,6 +30,7 @@
 #include "physics/incompressible/laplacian_table.hpp"
 #include "physics/incompressible/mirrored_wall_rows.hpp"
 #include "physics/incompressible/pressure_poisson.hpp"
+#include "physics/incompressible/volume_constraint.hpp"
 #include "physics/incompressible/velocity_prediction.hpp"
 #include "physics/incompressible/velocity_update.hpp"
 
@@ -83,9 +84,15 @@ class IncompressibleModule : public Module {
   double density_relaxation_;  ///< beta (target_divergence)
   bool voronoi_density_;       ///< density_measure: voronoi
   bool voronoi_volume_metric_;
+  bool volume_constraint_;    ///< volume_constraint: surface_mesh (volume_constraint.hpp)
+  double volume_relaxation_;  ///< volume_constraint_relaxation
+  double volume_target_ = 0;  ///< the body surface's volume at the first constrained step
+  VolumeConstraintReport last_volume_constraint_;
+  long long volume_constraint_skipped_ = 0;
   double voronoi_volume_ = 0;  ///< the metric voronoi_volume (0: not measured yet)
   double interior_density_ = 1.0;
   bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
+  bool closed_shift_projection_;  ///< shift_projection_surface: closed
   MirroredWallRows mirrored_rows_;
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;

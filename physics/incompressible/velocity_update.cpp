@@ -217,7 +217,8 @@ void take_fields_at_shift(ParticleSet& ps, const ShapeFunctionTable& shape, cons
 
 double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape, double alpha,
                       double smoothing, bool have_projection, const WallsModule* walls,
-                      const ParticleShiftSettings& shift_settings, bool smoothing_linear_exact) {
+                      const ParticleShiftSettings& shift_settings, bool smoothing_linear_exact,
+                      const std::function<void(std::vector<Vec3>& move)>& adjust_move) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double dt = sim.dt();
@@ -277,7 +278,10 @@ double move_particles(Simulation& sim, const FlowFields& f, const ShapeFunctionT
       shifting ? particle_shift(sim, f, walls, shift_settings, v_smooth) : std::vector<Vec3>(n, Vec3::Zero());
   if (shifting && shift_settings.projection) shift_settings.projection(shift);
   if (shifting && shift_settings.correct_fields) take_fields_at_shift(ps, shape, V, shift, walls);
-  for (int j = 0; j < n; ++j) ps.position()[j] += dt * v_smooth[j] + shift[j];
+  std::vector<Vec3> move(n);
+  for (int j = 0; j < n; ++j) move[j] = dt * v_smooth[j] + shift[j];
+  if (adjust_move) adjust_move(move);
+  for (int j = 0; j < n; ++j) ps.position()[j] += move[j];
   if (walls) walls->keep_out(ps, {VectorFieldId{ps.find_field("velocity")}, VectorFieldId{ps.find_field("smoothed_velocity")}});
   sim.particles_moved();
   return sim.comm().max(vmax);

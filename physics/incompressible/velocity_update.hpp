@@ -77,9 +77,12 @@ struct ParticleShiftSettings {
 /// left exactly as it is, the pair terms stay antisymmetric, so momentum is kept as before.
 /// The plain form damps a linear field where the support is one-sided (the free surface).
 /// The linear-exact form needs fields.add_gradient_rows to have been called.
+/// adjust_move (optional): called with each owned particle's move, dt v + shift, before the
+/// particles take it (the module's volume_constraint).
 double move_particles(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape, double alpha,
                       double smoothing, bool have_projection, const WallsModule* walls,
-                      const ParticleShiftSettings& shift = {}, bool smoothing_linear_exact = false);
+                      const ParticleShiftSettings& shift = {}, bool smoothing_linear_exact = false,
+                      const std::function<void(std::vector<Vec3>& move)>& adjust_move = {});
 
 /// The fields of the owned particles about to be shifted by `shift`, taken at the points
 /// they are shifted to, to first order: v-hat and the smoothed velocity += (grad v^h) delta

@@ -28,3 +28,6 @@ ispg_cli_failure(surface_tension_without_gamma "surface_tension > 0"
 ispg_cli_failure(layer_curvature_without_colour "layer_curvature works on the colour estimator"
   run ${PROJECT_SOURCE_DIR}/tests/verification/static_drop.yaml --set modules.surface_tension.estimator=jet
   --set modules.surface_tension.layer_curvature=0.1 --no-output --max-steps 1)
+ispg_cli_failure(volume_constraint_with_walls "volume_constraint: surface_mesh is for a free body"
+  run ${PROJECT_SOURCE_DIR}/tutorials/01_solder_cube_to_cap/case.yaml
+  --set modules.incompressible.volume_constraint=surface_mesh --no-output --max-steps 1)
