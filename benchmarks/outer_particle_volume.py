@@ -6,7 +6,11 @@ verification.cube_to_sphere_volume checks only at the end.
 
 For each output folder it prints, at every snapshot, the volume inside the surface through
 the outer particles' centres over its value at the first snapshot, minus 1, and the grid
-quadrilaterals that folded (the measure assumes none).
+quadrilaterals that folded (the measure assumes none). Then two rates, in volumes per unit
+time: the flux of the particles' smoothed velocity (the velocity they move with, the shift
+aside) through that surface, d/ds V(x + s v) by a central difference, and the volume's own
+change since the previous snapshot; the gap between them is what the shift and the other
+position corrections move.
 
   python3 benchmarks/outer_particle_volume.py DIR [DIR ...]
 
@@ -30,7 +34,12 @@ from surface_particle_volume import enclosed_volume, face_grid_folds, face_grids
 def snapshot(path):
     with h5py.File(path, "r") as f:
         order = np.argsort(f["fields/global_id"][:])
-        return f["fields/position"][:][order], float(f.attrs["time"])
+        return f["fields/position"][:][order], f["fields/smoothed_velocity"][:][order], float(f.attrs["time"])
+
+
+def velocity_flux(x, v, faces, eps=1e-4):
+    """d/ds of the volume inside the outer particles moved to x + s v, at s = 0."""
+    return (enclosed_volume(x + eps * v, faces) - enclosed_volume(x - eps * v, faces)) / (2 * eps)
 
 
 def main(folders):
@@ -40,14 +49,19 @@ def main(folders):
         files = sorted(glob.glob(os.path.join(folder, "particles", "step_*.h5")))
         if len(files) < 2:
             raise SystemExit("%s: fewer than two particle snapshots" % folder)
-        first, _ = snapshot(files[0])
+        first, _, before = snapshot(files[0])
         faces = face_grids(first)
         start = enclosed_volume(first, faces)
+        previous = start
         print(folder)
         for path in files[1:]:
-            x, time = snapshot(path)
-            print("  t = %8.4f  volume inside the outer particles %+8.3f%%  folds %d" %
-                  (time, 100 * (enclosed_volume(x, faces) / start - 1), face_grid_folds(x, faces)))
+            x, v, time = snapshot(path)
+            volume = enclosed_volume(x, faces)
+            print("  t = %8.4f  volume inside the outer particles %+8.3f%%  folds %d  "
+                  "velocity flux %+8.4f  change %+8.4f" %
+                  (time, 100 * (volume / start - 1), face_grid_folds(x, faces),
+                   velocity_flux(x, v, faces) / start, (volume - previous) / (time - before) / start))
+            previous, before = volume, time
 
 
 if __name__ == "__main__":
