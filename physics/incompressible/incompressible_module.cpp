@@ -113,8 +113,9 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "reaches beyond two spacings get no target)");
   add_choice(v, "volume_constraint", "none", {"none", "surface_mesh"},
              "surface_mesh: each step the moves of the particles on the body's surface (the boundary of their alpha "
-             "complex) get one common normal offset so that the surface encloses what it did at the first step "
-             "(volume_constraint.hpp says why and what it measured); a free body only (not with walls)");
+             "complex) get one common normal offset so that the surface keeps through the move the volume it "
+             "encloses, relaxed towards the first step's by volume_constraint_relaxation (volume_constraint.hpp says "
+             "why and what it measured); a free body only (not with walls)");
   add_real(v, "volume_constraint_relaxation", 0.1, "",
            "The fraction of the gap between the body surface's volume and the first step's that volume_constraint "
            "closes per step, on top of keeping the volume through the move (volume_constraint.hpp)",
