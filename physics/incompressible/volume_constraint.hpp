@@ -41,7 +41,9 @@
 //   beta 0.1     -1.38%    +0.08%    -3.20%    -0.99%
 // but at 8, 11 and 12 the outer particles' grid had folded (6, 27 and 7 quadrilaterals:
 // outer particles slipped under their neighbours as the surface shrank from the cube's to
-// the sphere's), and that measure then undercounts; it holds at 10 (no fold). The straining
+// the sphere's), and that measure then undercounts; it holds at 10 (no fold), where the
+// step size's safety factor at 0.49 and 0.51 instead of 0.5 gives -0.38% and -0.18% (1-2
+// folds; without the constraint -3.92% and -4.00%), so it is no reliable 0.1%. The straining
 // box of benchmarks/cube_strain.yaml (no surface tension): -2.39% without, -0.44% with.
 //
 // All particles are gathered on every rank (the triangulation is global); a liquid on a
