@@ -114,8 +114,6 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   report.wall_rows = sim.comm().sum(walls_here);
   report.mirrored_wall_rows = sim.comm().sum(mirrored_here);
   report.interior_rows = sim.comm().sum(interior_here);
-  continuity_row_.assign(n, 0);
-  for (int p = 0; p < n; ++p) continuity_row_[p] = kind[p] == RowKind::interior || kind[p] == RowKind::mirrored_wall;
   last_pinned_ = report.pinned;
 
   if (!matrix_ || pattern_version_ != disc.pattern_version()) {
@@ -205,14 +203,19 @@ bool PressurePoisson::solve_projection(Simulation& sim, const std::vector<double
                                        std::vector<double>& psi) {
   if (!matrix_ || last_pinned_) return false;
   const auto& h = sim.particles().spacing();
-  const int n = static_cast<int>(continuity_row_.size());
+  const int n = static_cast<int>(row_kind_.size());
   std::vector<double> b(n, 0.0);
   for (int p = 0; p < n; ++p)
-    if (continuity_row_[p]) b[p] = h[p] * h[p] * divergence[p];
+    if (continuity_row(p)) b[p] = h[p] * h[p] * divergence[p];
   const Teuchos::ParameterList defaults = solver_defaults();
   psi.resize(n);
   sim.record_solve(sim.solver(solver_name_, defaults).solve(*matrix_, b, psi));
   return true;
+}
+
+bool PressurePoisson::continuity_row(int p) const {
+  const auto kind = static_cast<RowKind>(row_kind_[p]);
+  return kind == RowKind::interior || kind == RowKind::mirrored_wall;
 }
 
 double PressurePoisson::row_coefficient(const ParticleSet& ps, const ShapeFunctionTable& lap, int p, int k) const {
@@ -260,7 +263,7 @@ bool PressurePoisson::solve_projection_closed_surface(Simulation& sim, const Sha
   // continuity particle of smallest global id.
   long long smallest = std::numeric_limits<long long>::max();
   for (int p = 0; p < n; ++p)
-    if (continuity_row_[p]) smallest = std::min<long long>(smallest, ps.global_id()[p]);
+    if (continuity_row(p)) smallest = std::min<long long>(smallest, ps.global_id()[p]);
   const long long pinned_id = -sim.comm().max(-smallest);
   fill_collocation_matrix(*closed_matrix_, ps, lap, [&](int p, int k) {
     if (ps.global_id()[p] == pinned_id) return ps.global_id()[lap.nodes[k]] == pinned_id ? 1.0 : 0.0;
@@ -274,14 +277,14 @@ bool PressurePoisson::solve_projection_closed_surface(Simulation& sim, const Sha
   // particles (a uniform dilation) instead of landing on the pinned one.
   double sum = 0, volume = 0;
   for (int p = 0; p < n; ++p) {
-    if (!continuity_row_[p]) continue;
+    if (!continuity_row(p)) continue;
     sum += ps.volume()[p] * divergence[p];
     volume += ps.volume()[p];
   }
   const double mean = sim.comm().sum(sum) / sim.comm().sum(volume);
   std::vector<double> b(n, 0.0);
   for (int p = 0; p < n; ++p)
-    if (continuity_row_[p] && ps.global_id()[p] != pinned_id) b[p] = h[p] * h[p] * (divergence[p] - mean);
+    if (continuity_row(p) && ps.global_id()[p] != pinned_id) b[p] = h[p] * h[p] * (divergence[p] - mean);
   const Teuchos::ParameterList defaults = solver_defaults();
   psi.resize(n);
   sim.record_solve(sim.solver(solver_name_, defaults).solve(*closed_matrix_, b, psi));

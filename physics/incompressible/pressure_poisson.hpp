@@ -130,6 +130,9 @@ class PressurePoisson {
   /// Coefficient k of row p of the last run's matrix (row_kind_, inward_, mirrored_).
   double row_coefficient(const ParticleSet& particles, const ShapeFunctionTable& laplacian, int p, int k) const;
 
+  /// Owned particle p had an interior or mirrored (continuity) row in the last run.
+  bool continuity_row(int p) const;
+
   std::vector<char> row_kind_;        ///< per owned particle of the last run: its RowKind
   ShapeFunctionTable inward_;         ///< the wall rows' difference-form points (Eq. 26)
   std::vector<int> inward_row_;       ///< per owned particle: its row of inward_, or -1
@@ -137,7 +140,6 @@ class PressurePoisson {
   const MirroredWallRows* mirrored_ = nullptr;
   std::unique_ptr<DistributedMatrix> closed_matrix_;  ///< solve_projection_closed_surface's
   long closed_pattern_version_ = -1;
-  std::vector<char> continuity_row_;  ///< per owned particle of the last run: an interior or mirrored row
   bool last_pinned_ = true;
   std::string solver_name_;
   bool moving_configuration_;
