@@ -18,7 +18,8 @@
 // corrections built on the sum of V div v over the particles failed: one normal speed for
 // the whole surface that zeroes the sum ended at -5.1% (direct nodal integration does not
 // satisfy the divergence theorem on a one-sided support: the sum read a flux of the wrong
-// sign from t = 0.3 on), one per particle that zeroes div v there burst at t = 0.57.
+// sign from t = 0.3 on), one per particle that zeroes div v there burst at t = 0.57
+// (10 per edge).
 // The constraint is a global Lagrange multiplier on the volume, as level-set and
 // front-tracking codes use; it moves the whole surface by the same distance, so it cannot
 // undo where the volume went (the edges' share), only that it went.
