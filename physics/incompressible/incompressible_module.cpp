@@ -120,6 +120,15 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "The fraction of the gap between the body surface's volume and the first step's that volume_constraint "
            "closes per step, on top of keeping the volume through the move (volume_constraint.hpp)",
            0.0, 1.0);
+  add_choice(v, "free_surface_rows", "dirichlet", {"dirichlet", "ghost_nodes"},
+             "The pressure rows of free-surface particles: dirichlet = the paper's Eq. 25 at the particle (no "
+             "continuity equation there); ghost_nodes = the continuity row of Eq. 24 on a support completed by ghost "
+             "nodes ghost_node_offset spacings outside along the normal, which carry Eq. 25 "
+             "(surface_ghost_nodes.hpp says why); not with shift_projection_surface: closed");
+  add_real(v, "ghost_node_offset", 0.5, "spacing",
+           "delta of free_surface_rows: ghost_nodes, the ghosts' distance outside their particles (0.5: where the "
+           "surface of a cell-centred lattice is)",
+           0.1, 1.5);
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
               "their own where the cell is unbounded or reaches beyond two spacings (the free surface, the walls): "
@@ -185,6 +194,9 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       volume_relaxation_(p.get<double>("volume_constraint_relaxation")),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       closed_shift_projection_(p.get<std::string>("shift_projection_surface") == "closed"),
+      ghost_nodes_(p.get<std::string>("free_surface_rows") == "ghost_nodes"
+                       ? std::make_unique<SurfaceGhostNodes>(p.get<double>("ghost_node_offset"))
+                       : nullptr),
       contact_line_fraction_(p.sublist("free_surface").get<double>("contact_line_fraction")),
       cone_hysteresis_(p.sublist("free_surface").get<double>("cone_hysteresis")),
       sheet_on_wall_(p.sublist("free_surface").get<bool>("sheet_on_wall")),
@@ -206,6 +218,16 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
   // The detection's own radius (2.1 spacings, free_surface_detection.hpp) must be inside
   // the neighbour lists, which otherwise reach only the kernel support.
   sim.discretization().require_search_radius(surface_params_.support_factor);
+  if (ghost_nodes_) {
+    // Measured: the even continuation psi_G = psi_J (the closed surface on the ghosts) burst
+    // the straining box of benchmarks/cube_strain.yaml at t = 0.16 and the cube of
+    // cube_to_sphere.yaml at t = 0.52 (10 per edge).
+    if (closed_shift_projection_)
+      throw InputError("modules.incompressible.free_surface_rows: ghost_nodes leaves no free-surface rows for "
+                       "shift_projection_surface: closed to close; use shift_projection_surface: open");
+    ghost_phi_ = sim.particles().add_scalar(
+        {"ghost_phi", FieldType::Scalar, "pressure", "scratch: phi of the particle's ghost node", false, false});
+  }
   if (p.get<bool>("shift_projection")) {
     shift_potential_ = sim.particles().add_scalar(
         {"shift_potential", FieldType::Scalar, "length^2", "scratch: psi of the shift projection", false, false});
@@ -257,8 +279,12 @@ void IncompressibleModule::project_shift(Simulation& sim, std::vector<Vec3>& shi
   std::copy(psi.begin(), psi.end(), field.begin());
   disc.update_ghosts(ps, {shift_potential_.index});
   const auto& normal = ps.vector(fields_.surface_normal);
+  // With ghost nodes psi is represented on them too, as zero (the open surface).
+  const std::vector<double> psi_all =
+      ghost_nodes_ ? ghost_nodes_->extend(field, std::vector<double>(ghost_nodes_->num_ghosts(), 0.0)) : field;
+  const ShapeFunctionTable& psi_table = ghost_nodes_ ? ghost_nodes_->shape() : shape;
   for (int p = 0; p < n; ++p) {
-    Vec3 delta = shift[p] - gradient(shape, p, field);
+    Vec3 delta = shift[p] - gradient(psi_table, p, psi_all);
     // Closed: the rows hold the no-flux condition at a point inside (or on the Laplacian's
     // table); the surface particles' shift stays tangential as before the projection.
     if (closed_shift_projection_ && dirichlet_[p]) delta -= delta.dot(normal[p]) * normal[p];
@@ -454,7 +480,7 @@ void IncompressibleModule::classify(Simulation& sim) {
   }
   surface_count_ = sim.comm().sum(count);
   // Normals too when the shift near the surface reads its free-surface neighbours' normals.
-  if (shift_.strength > 0 && shift_.tangential_near_surface)
+  if ((shift_.strength > 0 && shift_.tangential_near_surface) || ghost_nodes_)
     sim.discretization().update_ghosts(ps, {ps.find_field("flags"), fields_.surface_normal.index});
   else
     sim.discretization().update_ghosts(ps, {ps.find_field("flags")});
@@ -494,7 +520,16 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
       break;
     }
     case Stage::Project: {
-      const std::vector<double> target = target_divergence(sim);
+      // The particles the ghosts complete take continuity rows; a degenerate completed row
+      // keeps the Dirichlet one (surface_ghost_nodes.hpp).
+      std::vector<char> dirichlet_rows(dirichlet_);
+      if (ghost_nodes_) {
+        ghost_nodes_->build(sim, *lap_, ps.vector(fields_.surface_normal));
+        for (int p = 0; p < n; ++p)
+          if (dirichlet_rows[p] && ghost_nodes_->carries(p) && ghost_nodes_->completed(p)) dirichlet_rows[p] = 0;
+        pressure_.set_ghost_nodes(ghost_nodes_.get(), ghost_phi_);
+      }
+      const std::vector<double> target = target_divergence(sim, dirichlet_rows);
       const MirroredWallRows* mirrored = nullptr;
       if (mirror_wall_rows_ && walls_) {
         std::vector<char> rows(n);
@@ -503,12 +538,19 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
         mirrored = &mirrored_rows_;
       }
       last_pressure_ =
-          pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_, walls_, target, mirrored);
+          pressure_.run(sim, fields_, disc.shape_functions(ps, 1), *lap_, dirichlet_rows, walls_, target, mirrored);
       break;
     }
     case Stage::Correct: {
       const auto& shape = disc.shape_functions(ps, 1);
-      correct_velocity(sim, fields_, shape, walls_, net_force_directions_);
+      if (ghost_nodes_) {
+        const std::vector<double> phi_all = ghost_nodes_->extend(ps.scalar(fields_.phi), pressure_.ghost_phi());
+        std::vector<Vec3> grad_phi(n);
+        for (int p = 0; p < n; ++p) grad_phi[p] = gradient(ghost_nodes_->shape(), p, phi_all);
+        correct_velocity(sim, fields_, shape, walls_, net_force_directions_, &grad_phi);
+      } else {
+        correct_velocity(sim, fields_, shape, walls_, net_force_directions_);
+      }
       auto& div = ps.scalar(fields_.divergence);
       for (int p = 0; p < n; ++p) div[p] = divergence(shape, p, ps.vector(fields_.velocity_coefficient));
       break;
@@ -534,7 +576,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
   }
 }
 
-std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
+std::vector<double> IncompressibleModule::target_divergence(Simulation& sim, const std::vector<char>& dirichlet_rows) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   std::vector<double> rho;
@@ -562,7 +604,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   if (density_relaxation_ > 0) target.assign(n, 0.0);
   double sum = 0, volume = 0;
   for (int p = 0; p < n; ++p) {
-    if (dirichlet_[p]) continue;
+    if (dirichlet_rows[p]) continue;
     // The interior rows of Eq. 24, and the wall particles' when they hold it too.
     if ((ps.flags()[p] & kWallContact) && !mirror_wall_rows_) continue;
     if (!measured[p]) continue;
@@ -668,6 +710,9 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   m.set("reduced_basis_rows",
         double(sim.comm().sum(static_cast<long long>(sim.discretization().reduced_basis_rows()))), "",
         "shape-function rows computed in a reduced linear basis so far (discretization.reduced_basis_fallback)");
+  if (ghost_nodes_)
+    m.set("ghost_nodes", double(last_pressure_.ghost_nodes), "",
+          "ghost pressure nodes outside the free surface (surface_ghost_nodes.hpp)");
   if (last_pressure_.pinned) m.set("pressure_pinned", 1.0, "", "no Dirichlet row: phi fixed at one particle");
 }
 

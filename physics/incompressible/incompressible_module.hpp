@@ -30,6 +30,7 @@
 #include "physics/incompressible/laplacian_table.hpp"
 #include "physics/incompressible/mirrored_wall_rows.hpp"
 #include "physics/incompressible/pressure_poisson.hpp"
+#include "physics/incompressible/surface_ghost_nodes.hpp"
 #include "physics/incompressible/volume_constraint.hpp"
 #include "physics/incompressible/velocity_prediction.hpp"
 #include "physics/incompressible/velocity_update.hpp"
@@ -68,7 +69,8 @@ class IncompressibleModule : public Module {
   void add_surface_viscous_stress(Simulation& sim);
   /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
   /// when beta = 0); sets interior_density_ either way.
-  std::vector<double> target_divergence(Simulation& sim);
+  /// `dirichlet_rows`: the particles whose pressure rows are Dirichlet rows this step.
+  std::vector<double> target_divergence(Simulation& sim, const std::vector<char>& dirichlet_rows);
 
   LaplacianForm laplacian_;
   double alpha_;
@@ -93,6 +95,8 @@ class IncompressibleModule : public Module {
   double interior_density_ = 1.0;
   bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
   bool closed_shift_projection_;  ///< shift_projection_surface: closed
+  std::unique_ptr<SurfaceGhostNodes> ghost_nodes_;  ///< free_surface_rows: ghost_nodes (else null)
+  ScalarFieldId ghost_phi_;                          ///< the pressure step's scratch for them
   MirroredWallRows mirrored_rows_;
   FreeSurfaceParameters surface_params_;
   double contact_line_fraction_;

@@ -13,6 +13,7 @@
 #include "framework/shape/mls_shape_functions.hpp"
 #include "framework/shape/apply_shape_functions.hpp"
 #include "physics/incompressible/mirrored_wall_rows.hpp"
+#include "physics/incompressible/surface_ghost_nodes.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -96,7 +97,8 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
     }
   }
   report.dirichlet_rows = sim.comm().sum(local_dirichlet);
-  if (report.dirichlet_rows == 0) {
+  report.ghost_nodes = ghosts_ ? ghosts_->global_count() : 0;
+  if (report.dirichlet_rows == 0 && report.ghost_nodes == 0) {
     // Pin the particle of smallest global id (one rank owns it).
     long long smallest = std::numeric_limits<long long>::max();
     for (int p = 0; p < n; ++p) smallest = std::min<long long>(smallest, ps.global_id()[p]);
@@ -143,6 +145,23 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
   for (int p = 0; p < n; ++p) {
     divergence_star[p] = divergence(shape, p, V);
     p_interp[p] = incremental_ ? interpolate(lap, p, pressure) : 0.0;  // p* of Eq. 5
+  }
+  if (ghosts_) {
+    // The ghosts' coefficients (header), at their owners, through the halo to every rank.
+    auto& scratch = ps.scalar(ghost_scratch_);
+    const auto& normal = ps.vector(f.surface_normal);
+    for (int p = 0; p < n; ++p) {
+      if (!ghosts_->carries(p)) continue;
+      double p_star = p_interp[p];
+      if (incremental_) p_star += ghosts_->offset() * h[p] * normal[p].dot(gradient(shape, p, pressure));
+      scratch[p] = p_fs[p] - p_star + mu * divergence_star[p];
+    }
+    disc.update_ghosts(ps, {ghost_scratch_.index});
+    ghost_phi_ = ghosts_->owner_values(scratch);
+  } else {
+    ghost_phi_.clear();
+  }
+  for (int p = 0; p < n; ++p) {
     switch (kind[p]) {
       case RowKind::interior: {
         double source = divergence_star[p];
@@ -165,6 +184,13 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
       case RowKind::wall: b[p] = h[p] * rho / dt * (*wall_normal_)[p].dot(interpolate(shape, p, V)); break;
       case RowKind::dirichlet: b[p] = p_fs[p] - p_interp[p] + mu * divergence_star[p]; break;
       case RowKind::pinned: b[p] = 0.0; break;
+    }
+    // The ghosts' terms of interior and Dirichlet rows, known, to the right-hand side.
+    const auto [first, last] = ghost_entries(lap, p);
+    for (int e = first; e < last; ++e) {
+      const ShapeFunctionTable& g = ghosts_->laplacian();
+      const double c = kind[p] == RowKind::interior ? h[p] * h[p] * g.hessian[e].trace() : g.value[e];
+      b[p] -= c * ghost_phi_[g.nodes[e] - ghosts_->num_local()];
     }
   }
   if (report.pinned && report.wall_rows == 0 && report.mirrored_wall_rows == 0) {
@@ -193,7 +219,13 @@ PressureStepReport PressurePoisson::run(Simulation& sim, const FlowFields& f, co
 
   // Eq. 27, evaluated at the particles; the values are the next step's coefficients.
   std::vector<double> p_new(n);
-  for (int p = 0; p < n; ++p) p_new[p] = interpolate(lap, p, phi_field) + p_interp[p] - mu * divergence_star[p];
+  if (ghosts_) {
+    const std::vector<double> phi_all = ghosts_->extend(phi_field, ghost_phi_);
+    for (int p = 0; p < n; ++p)
+      p_new[p] = interpolate(ghosts_->laplacian(), p, phi_all) + p_interp[p] - mu * divergence_star[p];
+  } else {
+    for (int p = 0; p < n; ++p) p_new[p] = interpolate(lap, p, phi_field) + p_interp[p] - mu * divergence_star[p];
+  }
   std::copy(p_new.begin(), p_new.end(), ps.pressure().begin());
   disc.update_ghosts(ps, {ps.find_field("pressure")});
   return report;
@@ -218,16 +250,27 @@ bool PressurePoisson::continuity_row(int p) const {
   return kind == RowKind::interior || kind == RowKind::mirrored_wall;
 }
 
+std::pair<int, int> PressurePoisson::ghost_entries(const ShapeFunctionTable& lap, int p) const {
+  const auto kind = static_cast<RowKind>(row_kind_[p]);
+  if (!ghosts_ || (kind != RowKind::interior && kind != RowKind::dirichlet)) return {0, 0};
+  const ShapeFunctionTable& g = ghosts_->laplacian();
+  return {g.begin(p) + (lap.end(p) - lap.begin(p)), g.end(p)};
+}
+
 double PressurePoisson::row_coefficient(const ParticleSet& ps, const ShapeFunctionTable& lap, int p, int k) const {
   const auto& h = ps.spacing();
+  // With ghosts the interior and Dirichlet rows read the completed table, whose row p
+  // starts with lap's entries, entry for entry.
+  const ShapeFunctionTable& table = ghosts_ ? ghosts_->laplacian() : lap;
+  const int e = ghosts_ ? ghosts_->laplacian().begin(p) + (k - lap.begin(p)) : k;
   switch (static_cast<RowKind>(row_kind_[p])) {
-    case RowKind::interior: return h[p] * h[p] * lap.hessian[k].trace();
+    case RowKind::interior: return h[p] * h[p] * table.hessian[e].trace();
     case RowKind::wall:
       if (inward_row_[p] >= 0)  // the candidate lists are the same, entry for entry
         return (inward_.value[inward_.begin(inward_row_[p]) + (k - lap.begin(p))] - lap.value[k]) / wall_row_offset_;
       return h[p] * (*wall_normal_)[p].dot(lap.gradient[k]);
     case RowKind::mirrored_wall: return h[p] * h[p] * mirrored_->laplacian(k);
-    case RowKind::dirichlet: return lap.value[k];
+    case RowKind::dirichlet: return table.value[e];
     case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;
   }
   return 0.0;

@@ -63,8 +63,20 @@
 //
 // Free-surface particles that are also wall particles (at a contact line) get the
 // Dirichlet row: the gas is on their free side.
+//
+// With ghost nodes (surface_ghost_nodes.hpp, set_ghost_nodes) phi is represented on the
+// particles and the ghosts, and the rows of interior and Dirichlet kind take their
+// coefficients from the completed Laplacian table; the free-surface particles the ghosts
+// complete are not Dirichlet rows (the caller leaves them out of `dirichlet`) but interior
+// ones. The ghosts' coefficients are Eq. 25 moved to the ghost x_G = x_J + delta h n:
+//   phi_G = p_fs(x_J) - p*^h(x_G) + mu div v*^h(x_J),  p*^h(x_G) = p*^h(x_J) + delta h n . grad p*^h(x_J)
+// with p* in the representation the prediction used (the particles' coefficients), so that
+// the pressure gradients of the prediction and the correction add up to that of a field
+// which is p_fs at the ghosts. Their terms move to the right-hand side; the wall rows keep
+// the particles' table (a ghost is at a free-surface particle away from the walls).
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "framework/linalg/distributed_matrix.hpp"
 #include "framework/shape/shape_function_table.hpp"
@@ -74,6 +86,7 @@ namespace ispg {
 
 class MirroredWallRows;
 class ParticleSet;
+class SurfaceGhostNodes;
 class Simulation;
 class WallsModule;
 
@@ -83,6 +96,7 @@ struct PressureStepReport {
   long long wall_rows = 0;           ///< Neumann rows (Eq. 26)
   long long mirrored_wall_rows = 0;  ///< wall particles with the interior row on mirror images
   long long interior_rows = 0;
+  long long ghost_nodes = 0;  ///< ghost pressure nodes (surface_ghost_nodes.hpp)
   bool pinned = false;  ///< no Dirichlet row: one particle's phi fixed to 0
 };
 
@@ -99,6 +113,15 @@ class PressurePoisson {
         incremental_(incremental),
         wall_row_offset_(wall_row_offset) {}
   ~PressurePoisson();
+
+  /// The ghost nodes of this step (valid until the next run), or null; `scratch`: a scalar
+  /// field for their coefficients' halo exchange.
+  void set_ghost_nodes(const SurfaceGhostNodes* ghosts, ScalarFieldId scratch) {
+    ghosts_ = ghosts;
+    ghost_scratch_ = scratch;
+  }
+  /// The last run's ghost coefficients phi_G (per ghost of the ghost nodes it used).
+  const std::vector<double>& ghost_phi() const { return ghost_phi_; }
 
   /// Solves for phi (field fields.phi, owned and ghosts) with v* = fields.velocity_coefficient
   /// and updates the pressure coefficients (Eq. 27). `dirichlet[p]` marks the owned
@@ -136,6 +159,13 @@ class PressurePoisson {
   std::vector<char> row_kind_;        ///< per owned particle of the last run: its RowKind
   ShapeFunctionTable inward_;         ///< the wall rows' difference-form points (Eq. 26)
   std::vector<int> inward_row_;       ///< per owned particle: its row of inward_, or -1
+  /// Row p's entries on the ghosts (after its entries on the particles) in the completed
+  /// table: the first entry and the end, or an empty range without ghosts.
+  std::pair<int, int> ghost_entries(const ShapeFunctionTable& laplacian, int p) const;
+
+  const SurfaceGhostNodes* ghosts_ = nullptr;
+  ScalarFieldId ghost_scratch_;
+  std::vector<double> ghost_phi_;
   const std::vector<Vec3>* wall_normal_ = nullptr;
   const MirroredWallRows* mirrored_ = nullptr;
   std::unique_ptr<DistributedMatrix> closed_matrix_;  ///< solve_projection_closed_surface's

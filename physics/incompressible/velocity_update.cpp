@@ -39,7 +39,8 @@ void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3
 }  // namespace
 
 void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionTable& shape,
-                      const WallsModule* walls, const Mat3& net_force_directions) {
+                      const WallsModule* walls, const Mat3& net_force_directions,
+                      const std::vector<Vec3>* phi_gradient) {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
@@ -48,7 +49,7 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
   const auto& phi = ps.scalar(f.phi);
 
   std::vector<Vec3> grad_phi(ps.num_local(), Vec3::Zero());
-  for (int K = 0; K < n; ++K) grad_phi[K] = gradient(shape, K, phi);
+  for (int K = 0; K < n; ++K) grad_phi[K] = phi_gradient ? (*phi_gradient)[K] : gradient(shape, K, phi);
   if (!net_force_directions.isZero()) remove_net_force(sim, grad_phi, net_force_directions);
   galerkin_load(ps, disc, shape, grad_phi, f.load);
   galerkin_load(ps, disc, shape, std::vector<double>(ps.num_local(), 1.0), f.lumped_mass);

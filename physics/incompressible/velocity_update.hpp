@@ -36,8 +36,11 @@ class WallsModule;
 
 /// Eq. 29: corrects fields.velocity_coefficient (owned and ghosts) with grad phi. The
 /// correction forces' net part along `net_force_directions` is removed (remove_net_force).
+/// `phi_gradient` (optional, per owned particle): grad phi at the particles when phi is
+/// not represented by `shape` alone (the ghost nodes of surface_ghost_nodes.hpp).
 void correct_velocity(Simulation& sim, const FlowFields& fields, const ShapeFunctionTable& shape,
-                      const WallsModule* walls, const Mat3& net_force_directions);
+                      const WallsModule* walls, const Mat3& net_force_directions,
+                      const std::vector<Vec3>* phi_gradient = nullptr);
 
 /// The particle shift of move_particles (particle_shift below).
 struct ParticleShiftSettings {

@@ -31,3 +31,7 @@ ispg_cli_failure(layer_curvature_without_colour "layer_curvature works on the co
 ispg_cli_failure(volume_constraint_with_walls "volume_constraint: surface_mesh is for a free body"
   run ${PROJECT_SOURCE_DIR}/tutorials/01_solder_cube_to_cap/case.yaml
   --set modules.incompressible.volume_constraint=surface_mesh --no-output --max-steps 1)
+ispg_cli_failure(ghost_nodes_with_closed_shift_projection "ghost_nodes leaves no free-surface rows"
+  run ${PROJECT_SOURCE_DIR}/tests/verification/cube_to_sphere.yaml
+  --set modules.incompressible.free_surface_rows=ghost_nodes
+  --set modules.incompressible.shift_projection_surface=closed --no-output --max-steps 1)
