@@ -13,6 +13,14 @@ change since the previous snapshot; the gap between them is what the shift and t
 position corrections move.
 
   python3 benchmarks/outer_particle_volume.py DIR [DIR ...]
+  python3 benchmarks/outer_particle_volume.py --layers 3 DIR [DIR ...]
+
+With --layers L it also prints, at every snapshot, the volume inside each of the first L
+nested layers (layer 0 the outer particles, layer 1 the outer particles of the lattice
+without them, ...), each over its own start: all are material surfaces, so an
+incompressible flow keeps every one. Layers that change in opposite directions mean that
+particles moved across them (the shift, or a divergence that alternates from layer to
+layer), not that the drop's volume changed by as much.
 
 The straining flow of the README's cube section (a box without surface tension,
 benchmarks/cube_strain.yaml; 10 s a run):
@@ -42,7 +50,28 @@ def velocity_flux(x, v, faces, eps=1e-4):
     return (enclosed_volume(x + eps * v, faces) - enclosed_volume(x - eps * v, faces)) / (2 * eps)
 
 
-def main(folders):
+def nested_layers(first, count):
+    """Per layer l < count: the particle mask of the lattice without its l outer layers and
+    the face grids of that lattice."""
+    spacing = np.inf
+    for axis in range(3):
+        values = np.unique(np.round(first[:, axis], 9))
+        spacing = min(spacing, np.min(np.diff(values)))
+    low, high = first.min(axis=0), first.max(axis=0)
+    layers = []
+    for layer in range(count):
+        inside = np.all((first >= low + (layer - 0.5) * spacing) & (first <= high - (layer - 0.5) * spacing), axis=1)
+        if inside.sum() < 8:
+            break
+        layers.append((inside, face_grids(first[inside])))
+    return layers
+
+
+def main(arguments):
+    layer_count = 0
+    if arguments[:1] == ["--layers"]:
+        layer_count, arguments = int(arguments[1]), arguments[2:]
+    folders = arguments
     if not folders:
         raise SystemExit(__doc__)
     for folder in folders:
@@ -53,6 +82,8 @@ def main(folders):
         faces = face_grids(first)
         start = enclosed_volume(first, faces)
         previous = start
+        layers = nested_layers(first, layer_count)
+        layer_start = [enclosed_volume(first[inside], grid) for inside, grid in layers]
         print(folder)
         for path in files[1:]:
             x, v, time = snapshot(path)
@@ -61,6 +92,10 @@ def main(folders):
                   "velocity flux %+8.4f  change %+8.4f" %
                   (time, 100 * (volume / start - 1), face_grid_folds(x, faces),
                    velocity_flux(x, v, faces) / start, (volume - previous) / (time - before) / start))
+            if layers:
+                print("      layers " + "  ".join(
+                    "%d: %+7.3f%%" % (l, 100 * (enclosed_volume(x[inside], grid) / layer_start[l] - 1))
+                    for l, (inside, grid) in enumerate(layers)))
             previous, before = volume, time
 
 

@@ -529,7 +529,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
           if (dirichlet_rows[p] && ghost_nodes_->carries(p) && ghost_nodes_->completed(p)) dirichlet_rows[p] = 0;
         pressure_.set_ghost_nodes(ghost_nodes_.get(), ghost_phi_);
       }
-      const std::vector<double> target = target_divergence(sim, dirichlet_rows);
+      const std::vector<double> target = target_divergence(sim);
       const MirroredWallRows* mirrored = nullptr;
       if (mirror_wall_rows_ && walls_) {
         std::vector<char> rows(n);
@@ -576,7 +576,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
   }
 }
 
-std::vector<double> IncompressibleModule::target_divergence(Simulation& sim, const std::vector<char>& dirichlet_rows) {
+std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   std::vector<double> rho;
@@ -604,7 +604,9 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim, con
   if (density_relaxation_ > 0) target.assign(n, 0.0);
   double sum = 0, volume = 0;
   for (int p = 0; p < n; ++p) {
-    if (dirichlet_rows[p]) continue;
+    // Free-surface particles get none, with ghost nodes too: their kernel density is that of
+    // a cut support, and their Voronoi cells are unbounded.
+    if (dirichlet_[p]) continue;
     // The interior rows of Eq. 24, and the wall particles' when they hold it too.
     if ((ps.flags()[p] & kWallContact) && !mirror_wall_rows_) continue;
     if (!measured[p]) continue;

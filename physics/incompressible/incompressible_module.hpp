@@ -69,8 +69,7 @@ class IncompressibleModule : public Module {
   void add_surface_viscous_stress(Simulation& sim);
   /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
   /// when beta = 0); sets interior_density_ either way.
-  /// `dirichlet_rows`: the particles whose pressure rows are Dirichlet rows this step.
-  std::vector<double> target_divergence(Simulation& sim, const std::vector<char>& dirichlet_rows);
+  std::vector<double> target_divergence(Simulation& sim);
 
   LaplacianForm laplacian_;
   double alpha_;
