@@ -20,7 +20,11 @@ nested layers (layer 0 the outer particles, layer 1 the outer particles of the l
 without them, ...), each over its own start: all are material surfaces, so an
 incompressible flow keeps every one. Layers that change in opposite directions mean that
 particles moved across them (the shift, or a divergence that alternates from layer to
-layer), not that the drop's volume changed by as much.
+layer), not that the drop's volume changed by as much. Each layer's line also gives the
+velocity's flux through it and the sum of V div v over the particles inside it (the
+snapshot's velocity_divergence, the velocity's own shape functions), both in volumes of that
+layer per unit time: by Gauss they agree for a smooth flow, and they part where the
+particles move in a pattern the discrete divergence does not see.
 
 The straining flow of the README's cube section (a box without surface tension,
 benchmarks/cube_strain.yaml; 10 s a run):
@@ -43,6 +47,13 @@ def snapshot(path):
     with h5py.File(path, "r") as f:
         order = np.argsort(f["fields/global_id"][:])
         return f["fields/position"][:][order], f["fields/smoothed_velocity"][:][order], float(f.attrs["time"])
+
+
+def volume_divergence(path):
+    """Per particle (global-id order), its volume times its velocity divergence."""
+    with h5py.File(path, "r") as f:
+        order = np.argsort(f["fields/global_id"][:])
+        return (f["fields/volume"][:] * f["fields/velocity_divergence"][:])[order]
 
 
 def velocity_flux(x, v, faces, eps=1e-4):
@@ -93,9 +104,14 @@ def main(arguments):
                   (time, 100 * (volume / start - 1), face_grid_folds(x, faces),
                    velocity_flux(x, v, faces) / start, (volume - previous) / (time - before) / start))
             if layers:
-                print("      layers " + "  ".join(
-                    "%d: %+7.3f%%" % (l, 100 * (enclosed_volume(x[inside], grid) / layer_start[l] - 1))
-                    for l, (inside, grid) in enumerate(layers)))
+                vdiv = volume_divergence(path)
+                for l, (inside, grid) in enumerate(layers):
+                    within = layers[l + 1][0] if l + 1 < len(layers) else None
+                    print("      layer %d %+8.3f%%  velocity flux %+8.4f%s" % (
+                        l, 100 * (enclosed_volume(x[inside], grid) / layer_start[l] - 1),
+                        velocity_flux(x[inside], v[inside], grid) / layer_start[l],
+                        "  sum V div v inside %+8.4f" % (vdiv[within].sum() / layer_start[l])
+                        if within is not None else ""))
             previous, before = volume, time
 
 
