@@ -34,6 +34,12 @@ ispg_verification(taylor_green)
 ispg_verification_pending(dam_break)     # front 10-16% ahead of the table
 ispg_verification(static_drop)
 ispg_verification(cube_to_sphere)
+# The straining cube of benchmarks/cube_strain.yaml (no surface tension): the free-surface
+# rows' volume against the formula (strain_box.py; 20 s).
+add_test(NAME verification.strain_box
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/strain_box.py --ispg $<TARGET_FILE:ispg>
+                 --case ${PROJECT_SOURCE_DIR}/benchmarks/cube_strain.yaml --out ${PROJECT_BINARY_DIR}/verification/strain_box)
+set_tests_properties(verification.strain_box PROPERTIES LABELS verification TIMEOUT 900)
 # The volume measure of its volume check against exact values (numpy only, 2 s).
 add_test(NAME unit.surface_particle_volume
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_particle_volume.py)
