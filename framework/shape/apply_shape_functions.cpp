@@ -1,5 +1,6 @@
 #include "framework/shape/apply_shape_functions.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "framework/core/error.hpp"
@@ -82,6 +83,15 @@ Vec3 laplacian(const ShapeFunctionTable& table, int p, const std::vector<Vec3>& 
   Vec3 l = Vec3::Zero();
   for (int k = table.begin(p); k < table.end(p); ++k) l += table.hessian[k].trace() * nodal[table.nodes[k]];
   return l;
+}
+
+bool reproduces_constants(const ShapeFunctionTable& table, int p, double tolerance) {
+  double sum = 0;
+  for (int k = table.begin(p); k < table.end(p); ++k) {
+    if (!std::isfinite(table.value[k])) return false;
+    sum += table.value[k];
+  }
+  return std::abs(sum - 1) <= tolerance;
 }
 
 }  // namespace ispg

@@ -24,4 +24,10 @@ double divergence(const ShapeFunctionTable& table, int p, const std::vector<Vec3
 /// Component-wise Laplacian.
 Vec3 laplacian(const ShapeFunctionTable& table, int p, const std::vector<Vec3>& nodal);
 
+// --- row checks ---------------------------------------------------------------------
+/// True if row p's values are finite and sum to one within `tolerance` (the partition of
+/// unity every MLS row with a constant in its basis has; a row that misses it comes from a
+/// degenerate moment matrix).
+bool reproduces_constants(const ShapeFunctionTable& table, int p, double tolerance = 1e-6);
+
 }  // namespace ispg

@@ -49,17 +49,8 @@ void offset_point_table(Simulation& sim, const ShapeFunctionTable& lap, const st
   MlsShapeFunctions mls(disc.kernel(), disc.shape_function_settings(Basis::Linear, 0));
   run_on_every_rank([&] { mls.compute(ps.position(), disc.node_support(Basis::Linear), at, candidates, table, &ids); },
                     sim.comm());
-  for (int p = 0; p < n; ++p) {
-    if (row[p] < 0) continue;
-    const int q = row[p];
-    double sum = 0;
-    bool finite = true;
-    for (int k = table.begin(q); k < table.end(q); ++k) {
-      finite = finite && std::isfinite(table.value[k]);
-      sum += table.value[k];
-    }
-    if (!finite || std::abs(sum - 1) > 1e-6) row[p] = -1;
-  }
+  for (int p = 0; p < n; ++p)
+    if (row[p] >= 0 && !reproduces_constants(table, row[p])) row[p] = -1;
 }
 
 Teuchos::ParameterList solver_defaults() {

@@ -5,6 +5,7 @@
 #include "framework/discretization/discretization.hpp"
 #include "framework/parallel/collective_error.hpp"
 #include "framework/run/simulation.hpp"
+#include "framework/shape/apply_shape_functions.hpp"
 #include "framework/shape/mls_shape_functions.hpp"
 
 namespace ispg {
@@ -52,14 +53,8 @@ void complete_table(Simulation& sim, const ShapeFunctionTable& base, Basis basis
   run_on_every_rank([&] { mls.compute(node_position, node_support, at, rows, table, &ids); }, sim.comm());
   std::vector<char> good(at.size(), 1);
   for (int q : mls.shepard_point_list()) good[q] = 0;
-  for (int q = 0; q < static_cast<int>(at.size()); ++q) {
-    double sum = 0;
-    for (int k = table.begin(q); k < table.end(q); ++k) {
-      if (!std::isfinite(table.value[k])) good[q] = 0;
-      sum += table.value[k];
-    }
-    if (std::abs(sum - 1) > 1e-6) good[q] = 0;
-  }
+  for (int q = 0; q < static_cast<int>(at.size()); ++q)
+    if (!reproduces_constants(table, q)) good[q] = 0;
 
   out = ShapeFunctionTable{};
   out.order = order;

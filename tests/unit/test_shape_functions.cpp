@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
@@ -132,8 +133,20 @@ TEST_P(ShapeFunctionProperties, PartitionOfUnityAndVanishingDerivativeSums) {
       EXPECT_NEAR(sum, 1.0, 1e-12) << basis_name(basis) << " point " << p;
       EXPECT_NEAR(grad_sum.cwiseAbs().maxCoeff(), 0.0, 1e-12) << basis_name(basis) << " point " << p;
       EXPECT_NEAR(hess_sum.cwiseAbs().maxCoeff(), 0.0, 1e-10) << basis_name(basis) << " point " << p;
+      EXPECT_TRUE(reproduces_constants(t, p)) << basis_name(basis) << " point " << p;
     }
   }
+}
+
+TEST(ShapeFunctionRowCheck, RejectsRowsThatMissThePartitionOfUnityOrAreNotFinite) {
+  ShapeFunctionTable t;
+  t.nodes = {0, 1, 2, 0, 1, 2, 0, 1, 2};
+  t.value = {0.5, 0.3, 0.2, 0.5, 0.3, 0.2 + 2e-6, 0.5, std::nan(""), 0.5};
+  t.offsets = {0, 3, 6, 9};
+  EXPECT_TRUE(reproduces_constants(t, 0));
+  EXPECT_FALSE(reproduces_constants(t, 1));
+  EXPECT_TRUE(reproduces_constants(t, 1, 1e-5));
+  EXPECT_FALSE(reproduces_constants(t, 2));
 }
 
 TEST_P(ShapeFunctionProperties, LinearBasisReproducesLinearFieldsAndGradients) {
