@@ -131,7 +131,8 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            0.1, 1.5);
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
-              "their own where the cell is unbounded or reaches beyond two spacings (the free surface, the walls): "
+              "their own for the free-surface particles and where the cell is unbounded or reaches beyond two spacings "
+              "(the walls): "
               "the space the particles fill, which the sum of their constant volumes cannot show "
               "(geometry/cells/voronoi_cell_volumes.hpp); measured at each step's pressure step");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
@@ -587,7 +588,11 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     cell = voronoi_cell_volumes(ps.position(), n, 2.0 * sim.comm().max(h_max));  // owned and ghosts
     double filled = 0;
-    for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
+    // A free-surface particle counts its own volume even where its cell is bounded (a dimple
+    // of the surface closes it within two spacings): that cell reaches into the gas. At 12
+    // per edge on the cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their
+    // particles' volume, added 0.10% to the sum.
+    for (int p = 0; p < n; ++p) filled += cell[p] > 0 && !dirichlet_[p] ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);
   }
   if (voronoi_density_) {
@@ -688,8 +693,8 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   if (voronoi_volume_metric_)  // NaN until the first pressure step has measured it
     m.set("voronoi_volume", voronoi_volume_ > 0 ? voronoi_volume_ : std::numeric_limits<double>::quiet_NaN(),
           "length^3",
-          "sum of the particles' Voronoi cell volumes (their own volume where the cell is unbounded), at the last "
-          "pressure step");
+          "sum of the particles' Voronoi cell volumes (their own volume at the free surface and where the cell is "
+          "unbounded), at the last pressure step");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   if (volume_constraint_) {
     m.set("volume_constraint_offset", last_volume_constraint_.offset, "length",

@@ -45,7 +45,7 @@ add_test(NAME unit.surface_particle_volume
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_particle_volume.py)
 set_tests_properties(unit.surface_particle_volume PROPERTIES LABELS unit)
 # The same runs with the volume check (cube_to_sphere.py --check-volume), pending: the
-# volume inside the outer particles ends 2.5-4.0% short (README).
+# Voronoi volume ends +0.29% off at 11 per edge and strays by up to 1.1% during the runs (README).
 add_test(NAME verification.cube_to_sphere_volume
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.py --ispg $<TARGET_FILE:ispg>
                  --case ${CMAKE_CURRENT_SOURCE_DIR}/cube_to_sphere.yaml --out ${PROJECT_BINARY_DIR}/verification/cube_to_sphere_volume

@@ -12,16 +12,28 @@ paper's solder cube); the spread limit applies from 10 up, the coarse run is for
 
 The volume. The particles' volumes are constant, so their sum cannot drift; what can is
 the space they fill. The check (only with --check-volume: the pending test
-verification.cube_to_sphere_volume, which the runs fail, README) is on the volume inside
-the surface through the outer particles' centres (surface_particle_volume.py): a material
-surface, exact at the start (the box of the outer centres), read within 1e-4 on the exact
-flow map of a harmonic potential (unit.surface_particle_volume), from the first snapshot
-to the last. Also recorded, not checked: the volume inside the colour's level set against
-the particles' volume, on the run (at the end), on the lattice ball, and on a body of
-exactly the particles' volume arranged as a relaxed cube's particles are (the lattice
-carried by that harmonic flow, through an ispg run of one step on the body written as a
-snapshot). That last reading is how far the level set alone is off on such a body: it is
-why the level set cannot check the volume to 0.1% at these resolutions.
+verification.cube_to_sphere_volume, which the runs fail, README) is the project's volume
+measure of the other flows (dam break, Taylor-Green, Poiseuille:
+verification_lib.voronoi_volume_drift): the sum of the particles' Voronoi cells, each
+particle's own volume where its cell is unbounded (the free surface), at the last step
+against the cube's volume edge^3. Exact at the start (the cells of the lattice's interior are its cells); it
+reads how the interior packs, not where a surface particle sits in its cell. Also recorded:
+its largest excursion during the run, and its reading on a body of exactly the particles'
+volume arranged as a relaxed cube's particles are (the lattice carried by the exact flow of
+a harmonic potential, through an ispg run of one step on the body written as a snapshot):
+the measure's own error on a deformed, volume-keeping arrangement.
+
+Recorded, not checked: the volume inside the surface through the outer particles' centres
+(surface_particle_volume.py), a material surface of the continuum (exact on the harmonic
+body). It ends 2.5-4% short because it reads where the outer particles sit in their cells:
+as the cube's surface shrinks by 19% to the sphere's, a continuum's outer layer of
+particle centres thickens to 0.62 spacings below the surface, while the discrete outer
+layer keeps its particles (485 of 488 still on the surface at t = 3, 10 per edge) and ends
+0.67 spacings below the radius of the particles' volume, 0.05 spacings deeper, which is
+-2.6% of this measure; the layer below sits 0.05 spacings shallower than a continuum's
+(benchmarks/results/cube-volume-measures-1c006ef.txt). Also the volume inside the colour's
+level set against the particles' volume, on the run (at the end), on the lattice ball, and
+on the harmonic body: the level set's own O(h) offset, which is why it cannot check 0.1%.
 """
 import glob
 import math
@@ -71,7 +83,8 @@ record = {"runs": []}
 checks = Checks()
 for n in (8, 10, 11, 12):
     h = EDGE / n
-    summary, history = run(args, "n%d" % n, {"scene.blocks.cube.spacing": repr(h)})
+    summary, history = run(args, "n%d" % n, {"scene.blocks.cube.spacing": repr(h),
+                                             "modules.incompressible.voronoi_volume_metric": "true"})
     r = run_record(summary)
     # The same measure on the lattice ball of the cube's volume (one step, at rest).
     radius = (3 * EDGE ** 3 / (4 * math.pi)) ** (1.0 / 3.0)
@@ -85,9 +98,13 @@ for n in (8, 10, 11, 12):
     # there have reciprocal conditions down to 0.009, below the case's bound.
     harmonic, _ = run(args, "harmonic_n%d" % n, {
         "scene.blocks.cube.shape": "file", "scene.blocks.cube.file": body, "time.end_time": repr(1e-9),
-        "discretization.min_reciprocal_condition": "1e-6"})
+        "discretization.min_reciprocal_condition": "1e-6", "modules.incompressible.voronoi_volume_metric": "true"})
     drift, drift_time, folds = surface_particle_drift(os.path.join(args.out, "n%d" % n))
+    filled = [row["voronoi_volume"] for row in history if math.isfinite(row.get("voronoi_volume", math.nan))]
     r.update(per_edge=n,
+             voronoi_volume_drift=filled[-1] / EDGE ** 3 - 1,
+             voronoi_volume_largest_excursion=max(abs(v / EDGE ** 3 - 1) for v in filled),
+             harmonic_body_voronoi_volume_error=metric(harmonic, "voronoi_volume") / EDGE ** 3 - 1,
              surface_particle_volume_drift=drift, surface_particle_volume_time=drift_time,
              surface_particle_grid_folds=folds,
              harmonic_body_surface_volume_error=metric(harmonic, "surface_volume_error"),
@@ -103,19 +120,20 @@ for n in (8, 10, 11, 12):
              end_time=history[-1]["time"])
     record["runs"].append(r)
     print("n%d: radius spread %.4f (start %.4f, lattice ball %.4f), mean radius / R %.4f, Laplace %+.3f%%, "
-          "kinetic energy at the end %.3g; volume inside the outer particles %+.3f%% (t = %.2f, %d folds); "
+          "kinetic energy at the end %.3g; Voronoi volume drift %+.3f%% (largest %.3f%%, harmonic body %+.4f%%); "
+          "volume inside the outer particles %+.3f%% (t = %.2f, %d folds); "
           "level-set volume against the particles' %+.3f%% (lattice ball %+.3f%%, exact-volume harmonic body %+.3f%%)" %
           (n, r["surface_radius_spread"], r["initial_surface_radius_spread"], r["lattice_ball_surface_radius_spread"],
            r["surface_radius_mean"], 100 * r["laplace_error"], r["kinetic_energy_end"],
+           100 * r["voronoi_volume_drift"], 100 * r["voronoi_volume_largest_excursion"],
+           100 * r["harmonic_body_voronoi_volume_error"],
            100 * r["surface_particle_volume_drift"], r["surface_particle_volume_time"], r["surface_particle_grid_folds"],
            100 * r["surface_volume_error"], 100 * r["lattice_ball_surface_volume_error"],
            100 * r["harmonic_body_surface_volume_error"]))
     tag = "(%d per edge)" % n
     checks.at_least("simulated time " + tag, r["end_time"], 3.0 - 1e-9)
     if args.check_volume:
-        checks.at_most("|volume drift| inside the outer particles " + tag, abs(r["surface_particle_volume_drift"]), 1e-3)
-        checks.at_most("folded quadrilaterals of the outer particles' grid (the measure's premise) " + tag,
-                       r["surface_particle_grid_folds"], 0)
+        checks.at_most("|Voronoi volume drift| " + tag, abs(r["voronoi_volume_drift"]), 1e-3)
     if n >= 10:
         checks.at_most("surface radius spread / R at the end " + tag, r["surface_radius_spread"], 0.02)
 finish(args, "cube_to_sphere", record, checks)

@@ -29,8 +29,9 @@
 #   (spread 2.20 / 1.75 / 1.47 / 1.86%). These are level-set readings, which cannot check
 #   0.1% here (on a body of exactly the particles' volume they read +1.68 / +0.95 / +0.74 /
 #   +0.59%); the volume inside the outer particles (tests/verification/surface_particle_volume.py,
-#   the check's measure) ends -3.46 / -3.95 / -2.69 / -2.50% with this file, -6.66% / +3.26%
-#   at 10 / 11 without its last two settings (README). Without them the particles clump in pairs (at 11
+#   which reads where the outer particles sit in their cells) ends -3.46 / -3.95 / -2.69 / -2.50%
+#   with this file, -6.66% / +3.26% at 10 / 11 without its last two settings; the Voronoi
+#   volume (the check's measure, cube_to_sphere.py) +0.07 / +0.08 / +0.29 / +0.06% (README). Without them the particles clump in pairs (at 11
 #   per edge 12% of them had a neighbour closer than 0.8 spacings by t = 0.5, 15% at t = 3)
 #   and the interior swells (its Voronoi cells 7.5% larger than the particles' volume);
 #   shift_pair_repulsion, which keeps the pairs apart, swung the volume from -3.5% to +18%
