@@ -131,9 +131,8 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            0.1, 1.5);
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
-              "their own for the free-surface particles and where the cell is unbounded or reaches beyond two spacings "
-              "(the walls): "
-              "the space the particles fill, which the sum of their constant volumes cannot show "
+              "their own where the particle is on the free surface or its cell is unbounded or reaches beyond two "
+              "spacings (the walls): the space the particles fill, which the sum of their constant volumes cannot show "
               "(geometry/cells/voronoi_cell_volumes.hpp); measured at each step's pressure step");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
              "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
@@ -587,12 +586,14 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     cell = voronoi_cell_volumes(ps.position(), n, 2.0 * sim.comm().max(h_max));  // owned and ghosts
+    // A free-surface particle's cell is not measured even where it is bounded (a dimple of the
+    // surface closes it within two spacings): it reaches into the gas. At 12 per edge on the
+    // cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their particles' volume,
+    // added 0.10% to the metric's sum.
+    for (int p = 0; p < n; ++p)
+      if (dirichlet_[p]) cell[p] = -1.0;
     double filled = 0;
-    // A free-surface particle counts its own volume even where its cell is bounded (a dimple
-    // of the surface closes it within two spacings): that cell reaches into the gas. At 12
-    // per edge on the cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their
-    // particles' volume, added 0.10% to the sum.
-    for (int p = 0; p < n; ++p) filled += cell[p] > 0 && !dirichlet_[p] ? cell[p] : ps.volume()[p];
+    for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);
   }
   if (voronoi_density_) {

@@ -13,11 +13,12 @@ paper's solder cube); the spread limit applies from 10 up, the coarse run is for
 The volume. The particles' volumes are constant, so their sum cannot drift; what can is
 the space they fill. The check (only with --check-volume: the pending test
 verification.cube_to_sphere_volume, which the runs fail, README) is the project's volume
-measure of the other flows (dam break, Taylor-Green, Poiseuille:
-verification_lib.voronoi_volume_drift): the sum of the particles' Voronoi cells, each
-particle's own volume where its cell is unbounded (the free surface), at the last step
-against the cube's volume edge^3. Exact at the start (the cells of the lattice's interior are its cells); it
-reads how the interior packs, not where a surface particle sits in its cell. Also recorded:
+measure of the other flows (hydrostatic, dam break, Taylor-Green, Poiseuille:
+verification_lib.voronoi_volume_drift): the sum of the particles' Voronoi cells, the own
+volume of every free-surface particle and of a particle whose cell is unbounded, at the
+last step against the cube's volume edge^3. Exact at the start (the interior cells of the
+lattice are its cells); it reads how the interior packs, not where a surface particle sits
+in its cell. Also recorded:
 its largest excursion during the run, and its reading on a body of exactly the particles'
 volume arranged as a relaxed cube's particles are (the lattice carried by the exact flow of
 a harmonic potential, through an ispg run of one step on the body written as a snapshot):
@@ -43,7 +44,7 @@ import h5py
 import numpy as np
 
 from surface_particle_volume import enclosed_volume, face_grid_folds, face_grids, harmonic_flow
-from verification_lib import Checks, arguments, finish, metric, run, run_record
+from verification_lib import Checks, arguments, finish, metric, run, run_record, voronoi_volumes
 
 EDGE = 1.0
 HARMONIC_FLOW_DURATION = 0.2  # the flow's time that rounds the unit cube most (outer radii spread 11%)
@@ -100,7 +101,7 @@ for n in (8, 10, 11, 12):
         "scene.blocks.cube.shape": "file", "scene.blocks.cube.file": body, "time.end_time": repr(1e-9),
         "discretization.min_reciprocal_condition": "1e-6", "modules.incompressible.voronoi_volume_metric": "true"})
     drift, drift_time, folds = surface_particle_drift(os.path.join(args.out, "n%d" % n))
-    filled = [row["voronoi_volume"] for row in history if math.isfinite(row.get("voronoi_volume", math.nan))]
+    filled = voronoi_volumes(history)
     r.update(per_edge=n,
              voronoi_volume_drift=filled[-1] / EDGE ** 3 - 1,
              voronoi_volume_largest_excursion=max(abs(v / EDGE ** 3 - 1) for v in filled),

@@ -37,9 +37,14 @@ def voronoi_volume_drift(history):
     the sum of the particles' Voronoi cell volumes, their own where a cell is unbounded) from
     the first row that has it to the last: whether the particles keep filling the space they
     started in (the sum of their constant volumes cannot drift). NaN without two rows."""
-    values = [row["voronoi_volume"] for row in history
-              if "voronoi_volume" in row and math.isfinite(row["voronoi_volume"])]
+    values = voronoi_volumes(history)
     return values[-1] / values[0] - 1 if len(values) >= 2 else float("nan")
+
+
+def voronoi_volumes(history):
+    """The rows' voronoi_volume values, where a row has one (NaN before the first pressure step)."""
+    return [row["voronoi_volume"] for row in history
+            if "voronoi_volume" in row and math.isfinite(row["voronoi_volume"])]
 
 
 def surface_volume_drift(history):
