@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <utility>
@@ -27,9 +28,27 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 using Point = Kernel::Point_3;
 
 Vec3 to_vec(const Point& p) { return Vec3(p.x(), p.y(), p.z()); }
+
+// The centroid of a planar convex polygon, from its fan of triangles (their centroids
+// weighted by their areas).
+Vec3 polygon_centroid(const std::vector<Vec3>& polygon) {
+  Vec3 sum = Vec3::Zero();
+  double weight = 0;
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+    const double piece = (polygon[k] - polygon[0]).cross(polygon[k + 1] - polygon[0]).norm();
+    sum += piece * (polygon[0] + polygon[k] + polygon[k + 1]);
+    weight += 3 * piece;
+  }
+  if (weight > 0) return sum / weight;
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& y : polygon) mean += y;
+  return mean / double(std::max<std::size_t>(polygon.size(), 1));
+}
 }  // namespace
 
-std::vector<double> voronoi_cell_volumes(const std::vector<Vec3>& points, int count, double max_extent) {
+std::vector<double> voronoi_cell_volumes(const std::vector<Vec3>& points, int count, double max_extent,
+                                         std::vector<std::vector<VoronoiFacet>>* facets) {
+  if (facets) facets->assign(count, {});
   std::vector<std::pair<Point, int>> input;
   input.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -74,9 +93,12 @@ std::vector<double> voronoi_cell_volumes(const std::vector<Vec3>& points, int co
       for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
         area += (polygon[k] - polygon[0]).cross(polygon[k + 1] - polygon[0]);
       const Vec3 axis = other - x;
-      sum += std::abs(0.5 * area.dot(axis.normalized())) * axis.norm() / 6.0;
+      const double facet_area = std::abs(0.5 * area.dot(axis.normalized()));
+      sum += facet_area * axis.norm() / 6.0;
+      if (facets) (*facets)[i].push_back({(a == v ? b : a)->info(), facet_area, polygon_centroid(polygon)});
     }
     if (bounded) volume[i] = sum;
+    else if (facets) (*facets)[i].clear();
   }
   return volume;
 }

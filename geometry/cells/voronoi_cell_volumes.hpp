@@ -25,9 +25,23 @@
 
 namespace ispg {
 
+/// One facet of a bounded Voronoi cell: the point across it (an index into `points`), the
+/// facet's area and the centroid of its polygon. With the distance d between the two points
+/// they give the derivatives of the cell's volume by the points' positions (the facet is the
+/// bisector plane, so a move delta of the point across it moves the facet's points along the
+/// normal by (x_across - y) . delta / d):
+///   dV_i / dx_j = (A_ij / d_ij) (x_j - c_ij),   dV_i / dx_i = sum_j (A_ij / d_ij) (c_ij - x_i).
+struct VoronoiFacet {
+  int across;
+  double area;
+  Vec3 centroid;
+};
+
 /// Per point among the first `count` of `points` (the others only shape the cells): the
 /// volume of its Voronoi cell among all the points, or a negative number for an unbounded
-/// cell or one reaching farther than max_extent from its point.
-std::vector<double> voronoi_cell_volumes(const std::vector<Vec3>& points, int count, double max_extent);
+/// cell or one reaching farther than max_extent from its point. facets (optional): resized
+/// to `count`, each bounded cell's facets (none for the others).
+std::vector<double> voronoi_cell_volumes(const std::vector<Vec3>& points, int count, double max_extent,
+                                         std::vector<std::vector<VoronoiFacet>>* facets = nullptr);
 
 }  // namespace ispg

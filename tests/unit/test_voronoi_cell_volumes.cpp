@@ -1,10 +1,13 @@
 // The Voronoi cell volumes of geometry/cells/voronoi_cell_volumes.hpp on point sets whose
 // answer is known from the geometry: h^3 inside a cubic lattice; a moved point changes its
 // own cell and its neighbours' but not the space they fill together; hull points, and
-// cells reaching beyond the extent asked for, are reported unbounded.
+// cells reaching beyond the extent asked for, are reported unbounded; the facets give the
+// derivatives of a cell's volume by its own point and by those across them, as central
+// differences of the volumes do.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "geometry/cells/voronoi_cell_volumes.hpp"
@@ -79,6 +82,48 @@ TEST(VoronoiCellVolumes, CellsReachingBeyondTheExtentAreUnbounded) {
   const std::vector<double> first = voronoi_cell_volumes(x, beside + 1, 2 * kH);
   ASSERT_EQ(first.size(), static_cast<std::size_t>(beside + 1));
   EXPECT_DOUBLE_EQ(first[beside], wide[beside]);
+}
+
+TEST(VoronoiCellVolumes, FacetsGiveTheVolumeDerivatives) {
+  std::vector<Vec3> x = lattice();
+  // A jittered lattice (a fixed pseudo-random pattern up to 0.2 spacings).
+  std::uint64_t state = 12345;
+  const auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(state >> 11) / double(1ULL << 53) * 2 - 1;
+  };
+  for (Vec3& p : x) p += 0.2 * kH * Vec3(next(), next(), next());
+  const int count = static_cast<int>(x.size());
+  std::vector<std::vector<VoronoiFacet>> facets;
+  const std::vector<double> v = voronoi_cell_volumes(x, count, 2 * kH, &facets);
+  const int i = index(3, 3, 3);
+  ASSERT_GT(v[i], 0);
+  ASSERT_GE(facets[i].size(), 8u);
+  double area = 0;
+  for (const VoronoiFacet& f : facets[i]) area += f.area * (x[f.across] - x[i]).norm() / 6;
+  EXPECT_NEAR(area, v[i], 1e-15);  // the pyramids make up the cell
+  // d v_i / d x_k by central differences, k = i and every point across a facet.
+  const double step = 1e-6 * kH;
+  const auto derivative = [&](int k) {
+    Vec3 g;
+    for (int c = 0; c < 3; ++c) {
+      std::vector<Vec3> y = x;
+      y[k][c] += step;
+      const double up = voronoi_cell_volumes(y, count, 2 * kH)[i];
+      y[k][c] -= 2 * step;
+      g[c] = (up - voronoi_cell_volumes(y, count, 2 * kH)[i]) / (2 * step);
+    }
+    return g;
+  };
+  Vec3 own = Vec3::Zero();
+  for (const VoronoiFacet& f : facets[i]) {
+    const double d = (x[f.across] - x[i]).norm();
+    own += f.area / d * (f.centroid - x[i]);
+    const Vec3 across = f.area / d * (x[f.across] - f.centroid);
+    EXPECT_LT((derivative(f.across) - across).norm(), 1e-6 * kH * kH) << "across " << f.across;
+  }
+  EXPECT_LT((derivative(i) - own).norm(), 1e-6 * kH * kH);
+  EXPECT_GT(own.norm(), 1e-3 * kH * kH);  // the jitter makes it non-zero
 }
 
 }  // namespace
