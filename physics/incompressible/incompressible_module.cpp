@@ -111,11 +111,19 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
              "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; particles whose cell is unbounded or "
              "reaches beyond two spacings get no target)");
-  add_choice(v, "volume_constraint", "none", {"none", "surface_mesh"},
+  add_choice(v, "volume_constraint", "none", {"none", "surface_mesh", "voronoi_cells"},
              "surface_mesh: each step the moves of the particles on the body's surface (the boundary of their alpha "
              "complex) get one common normal offset so that the surface keeps through the move the volume it "
              "encloses, relaxed towards the first step's by volume_constraint_relaxation (volume_constraint.hpp says "
-             "why and what it measured); a free body only (not with walls)");
+             "why and what it measured); a free body only (not with walls). voronoi_cells: after each move, "
+             "volume_constraint_sweeps Jacobi sweeps move every bounded Voronoi cell of a particle that is neither on "
+             "the free surface nor at a wall towards the particle's volume, moving those particles only "
+             "(voronoi_volume_correction.hpp says why and what it measured)");
+  add_integer(v, "volume_constraint_sweeps", 1, "Sweeps per step of volume_constraint: voronoi_cells", 1, 20);
+  add_real(v, "volume_constraint_step", 0.5, "",
+           "The fraction of each sweep's summed position change that volume_constraint: voronoi_cells applies "
+           "(voronoi_volume_correction.hpp: what 0.5 and 0.7 did)",
+           0.01, 1.0);
   add_real(v, "volume_constraint_relaxation", 0.1, "",
            "The fraction of the gap between the body surface's volume and the first step's that volume_constraint "
            "closes per step, on top of keeping the volume through the move (volume_constraint.hpp)",
@@ -192,6 +200,11 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       voronoi_volume_metric_(p.get<bool>("voronoi_volume_metric")),
       volume_constraint_(p.get<std::string>("volume_constraint") == "surface_mesh"),
       volume_relaxation_(p.get<double>("volume_constraint_relaxation")),
+      voronoi_correction_(p.get<std::string>("volume_constraint") == "voronoi_cells"
+                              ? std::make_unique<VoronoiVolumeCorrection>(sim.particles(),
+                                                                          p.get<int>("volume_constraint_sweeps"),
+                                                                          p.get<double>("volume_constraint_step"))
+                              : nullptr),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       closed_shift_projection_(p.get<std::string>("shift_projection_surface") == "closed"),
       ghost_nodes_(p.get<std::string>("free_surface_rows") == "ghost_nodes"
@@ -568,6 +581,19 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
           if (!last_volume_constraint_.applied) ++volume_constraint_skipped_;
           if (volume_target_ == 0 && last_volume_constraint_.applied) volume_target_ = last_volume_constraint_.volume;
         };
+      if (voronoi_correction_)
+        adjust = [this, &sim](std::vector<Vec3>& move) {
+          const auto& particles = sim.particles();
+          double h = 0;
+          std::vector<char> held(particles.num_owned());
+          for (int p = 0; p < particles.num_owned(); ++p) {
+            h = std::max(h, particles.spacing()[p]);
+            held[p] = dirichlet_[p] || (particles.flags()[p] & kWallContact);
+          }
+          // Cells reaching beyond two spacings are those the metric and the density measure
+          // leave out too (target_divergence).
+          last_voronoi_correction_ = voronoi_correction_->apply(sim, held, 2.0 * sim.comm().max(h), move);
+        };
       max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_,
                                   alpha_ < 1.0 || smoothing_ > 0, walls_, shift_, smoothing_linear_exact_, adjust);
       break;
@@ -706,6 +732,14 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
           "particles on the body surface at the last move");
     m.set("volume_constraint_skipped", double(volume_constraint_skipped_), "",
           "steps whose surface gave no offset (not constrained)");
+  }
+  if (voronoi_correction_) {
+    m.set("voronoi_constraints", double(last_voronoi_correction_.constraints), "",
+          "particles whose Voronoi cell the last move's correction held (voronoi_volume_correction.hpp)");
+    m.set("voronoi_violation_before", last_voronoi_correction_.worst_before, "",
+          "largest |cell - V| / V of those cells at the last move's first sweep");
+    m.set("voronoi_violation_after", last_voronoi_correction_.worst_after, "",
+          "the same at its last sweep (before that sweep's change)");
   }
   m.set("wall_rows", double(last_pressure_.wall_rows), "", "particles with a wall (Neumann) row");
   if (mirror_wall_rows_)

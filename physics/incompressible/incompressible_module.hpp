@@ -32,6 +32,7 @@
 #include "physics/incompressible/pressure_poisson.hpp"
 #include "physics/incompressible/surface_ghost_nodes.hpp"
 #include "physics/incompressible/volume_constraint.hpp"
+#include "physics/incompressible/voronoi_volume_correction.hpp"
 #include "physics/incompressible/velocity_prediction.hpp"
 #include "physics/incompressible/velocity_update.hpp"
 
@@ -90,6 +91,9 @@ class IncompressibleModule : public Module {
   double volume_target_ = 0;  ///< the body surface's volume at the first constrained step
   VolumeConstraintReport last_volume_constraint_;
   long long volume_constraint_skipped_ = 0;
+  /// volume_constraint: voronoi_cells (voronoi_volume_correction.hpp; else null), and its last report.
+  std::unique_ptr<VoronoiVolumeCorrection> voronoi_correction_;
+  VoronoiCorrectionReport last_voronoi_correction_;
   double voronoi_volume_ = 0;  ///< the metric voronoi_volume (0: not measured yet)
   double interior_density_ = 1.0;
   bool mirror_wall_rows_;  ///< wall_rows: mirror_continuity
