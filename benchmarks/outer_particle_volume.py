@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The volume inside the outer particles, snapshot by snapshot, of runs that started from a
 box lattice (tests/verification/surface_particle_volume.py says what it measures and why):
-a diagnostic of where a drop's volume goes, which the pending
-verification.cube_to_sphere_volume checks only at the end.
+a diagnostic of where a drop's volume goes (verification.cube_to_sphere checks the Voronoi
+volume, at the end).
 
 For each output folder it prints, at every snapshot, the volume inside the surface through
 the outer particles' centres over its value at the first snapshot, minus 1, and the grid

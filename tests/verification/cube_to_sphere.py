@@ -11,9 +11,8 @@ paper's solder cube); the spread limit applies from 10 up, the coarse run is for
 (there the lattice ball itself reads 6%).
 
 The volume. The particles' volumes are constant, so their sum cannot drift; what can is
-the space they fill. The check (only with --check-volume: the pending test
-verification.cube_to_sphere_volume, which the runs fail, README) is the project's volume
-measure of the other flows (hydrostatic, dam break, Taylor-Green, Poiseuille:
+the space they fill. The check, at every resolution, is the project's volume measure of the
+other flows (hydrostatic, dam break, Taylor-Green, Poiseuille:
 verification_lib.voronoi_volume_drift): the sum of the particles' Voronoi cells, the own
 volume of every free-surface particle and of a particle whose cell is unbounded, at the
 last step against the cube's volume edge^3. Exact at the start (the interior cells of the
@@ -79,7 +78,7 @@ def harmonic_body(path, n):
         f["fields/volume"] = np.full(len(cube), h ** 3)
 
 
-args = arguments(__doc__, [("--check-volume", "also check the volume drift (pending)")])
+args = arguments(__doc__)
 record = {"runs": []}
 checks = Checks()
 for n in (8, 10, 11, 12):
@@ -133,8 +132,7 @@ for n in (8, 10, 11, 12):
            100 * r["harmonic_body_surface_volume_error"]))
     tag = "(%d per edge)" % n
     checks.at_least("simulated time " + tag, r["end_time"], 3.0 - 1e-9)
-    if args.check_volume:
-        checks.at_most("|Voronoi volume drift| " + tag, abs(r["voronoi_volume_drift"]), 1e-3)
+    checks.at_most("|Voronoi volume drift| " + tag, abs(r["voronoi_volume_drift"]), 1e-3)
     if n >= 10:
         checks.at_most("surface radius spread / R at the end " + tag, r["surface_radius_spread"], 0.02)
 finish(args, "cube_to_sphere", record, checks)

@@ -31,7 +31,10 @@
 #   +0.59%); the volume inside the outer particles (tests/verification/surface_particle_volume.py,
 #   which reads where the outer particles sit in their cells) ends -3.46 / -3.95 / -2.69 / -2.50%
 #   with this file, -6.66% / +3.26% at 10 / 11 without its last two settings; the Voronoi
-#   volume (the check's measure, cube_to_sphere.py) +0.07 / +0.08 / +0.29 / +0.06% (README). Without them the particles clump in pairs (at 11
+#   volume (the check's measure, cube_to_sphere.py) +0.07 / +0.08 / +0.29 / +0.06% (README);
+#   + volume_constraint voronoi_cells (this file): Voronoi volume -0.04 / -0.02 / -0.02 / -0.02%,
+#   spread 2.0 / 1.1 / 1.5 / 0.7% (voronoi_volume_correction.hpp). Without the last two of the
+#   settings before it the particles clump in pairs (at 11
 #   per edge 12% of them had a neighbour closer than 0.8 spacings by t = 0.5, 15% at t = 3)
 #   and the interior swells (its Voronoi cells 7.5% larger than the particles' volume);
 #   shift_pair_repulsion, which keeps the pairs apart, swung the volume from -3.5% to +18%
@@ -69,6 +72,7 @@ modules:
     shift_projection: true
     density_relaxation: 0.02
     density_measure: voronoi
+    volume_constraint: voronoi_cells   # 1 sweep, step 0.5 (voronoi_volume_correction.hpp)
     free_surface:
       filled_threshold: 0.85
   surface_tension:
