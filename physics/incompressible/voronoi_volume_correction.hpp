@@ -33,6 +33,7 @@
 //   1 sweep, step 0.5 (the defaults)   -0.04 / -0.02 / -0.02 / -0.02% ;    2.0 / 1.1 / 1.5 / 0.7%
 //   4 sweeps, the mean of the changes  -0.24 / -0.03 / -0.04 / -0.01% ;    2.1 / 1.2 / 1.3 / 0.7%
 //     (8 and 12 per edge measured with the same sweeps before this file was written)
+//   2 sweeps, step 0.7                 -0.01 / -0.01 / -0.01 / -0.00% ;    2.0 / 1.3 / 0.9 / 1.0%
 //   4 sweeps of the mean, surface moved too (2 sweeps)
 //                                      -0.01 / +0.03 / -0.09 / +0.03% ;    3.4 / 3.0 / 1.8 / 2.6%
 // (the surface particles then follow the cells under them, not the curvature). The mean
