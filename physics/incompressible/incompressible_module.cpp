@@ -735,7 +735,7 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   }
   if (voronoi_correction_) {
     m.set("voronoi_constraints", double(last_voronoi_correction_.constraints), "",
-          "particles whose Voronoi cell the last move's correction held (voronoi_volume_correction.hpp)");
+          "particles whose Voronoi cell the last move's correction constrained (voronoi_volume_correction.hpp)");
     m.set("voronoi_violation_before", last_voronoi_correction_.worst_before, "",
           "largest |cell - V| / V of those cells at the last move's first sweep");
     m.set("voronoi_violation_after", last_voronoi_correction_.worst_after, "",
