@@ -149,7 +149,9 @@ TEST(VoronoiVolumeCorrection, BringsJitteredCellsTowardsTheParticleVolume) {
   EXPECT_NEAR(one.report.worst_before, before.worst, 1e-12);
   EXPECT_GT(before.rms, 0.05);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (one.held[i]) EXPECT_EQ(one.move[i].norm(), 0.0) << i;
+    if (one.held[i]) {
+      EXPECT_EQ(one.move[i].norm(), 0.0) << i;
+    }
   }
   // Each sweep removes a share of the violation (the header's figures).
   double last = before.rms;
