@@ -89,4 +89,15 @@ Mat3 WallSet::free_slip_translations() const {
   return free;
 }
 
+void WallSet::append_mirror_images(std::vector<Vec3>& points, std::size_t count, double reach,
+                                   double closest) const {
+  std::vector<WallPlane> planes;
+  for (std::size_t i = 0; i < count; ++i) {
+    planes.clear();
+    for (const auto& wall : walls_) wall->near_planes(points[i], reach, planes);
+    for (const WallPlane& plane : planes)
+      if ((points[i] - plane.point).dot(plane.normal) >= closest) points.push_back(plane.reflect(points[i]));
+  }
+}
+
 }  // namespace ispg

@@ -57,6 +57,15 @@ class WallSet {
   /// momentum along them is conserved.
   Mat3 free_slip_translations() const;
 
+  /// Appends to `points` the mirror image of each of its first `count` points across every
+  /// wall face nearer than `reach` to it (Wall::near_planes) and not nearer than `closest`.
+  /// Among them, the Voronoi cell of a point on the fluid side is its cell among the points
+  /// alone, cut off at those faces: a point behind a face is nearer to the image of a source
+  /// than to the source, and a point on the fluid side is never nearer to an image than to
+  /// its source. A point nearer than `closest` to a face (a node on the wall) has no image,
+  /// which would coincide with it, and its own cell is not one cut at the face.
+  void append_mirror_images(std::vector<Vec3>& points, std::size_t count, double reach, double closest) const;
+
   int max_passes() const { return max_passes_; }
   void set_max_passes(int passes);
 

@@ -69,6 +69,10 @@ class WallsModule : public Module {
 
   /// The planes of every wall face nearer than `reach` to x (Wall::near_planes; replaces `planes`).
   void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const;
+  /// WallSet::append_mirror_images of the case's walls.
+  void append_mirror_images(std::vector<Vec3>& points, std::size_t count, double reach, double closest) const {
+    walls_.append_mirror_images(points, count, reach, closest);
+  }
   /// Their fluid-side normals (replaces `faces`).
   void near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const;
 

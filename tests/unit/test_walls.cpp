@@ -15,6 +15,7 @@
 #include "framework/params/case_file.hpp"
 #include "framework/params/declare.hpp"
 #include "framework/params/validate.hpp"
+#include "geometry/cells/voronoi_cell_volumes.hpp"
 #include "geometry/walls/box_obstacle_wall.hpp"
 #include "geometry/walls/box_wall.hpp"
 #include "geometry/walls/plane_wall.hpp"
@@ -455,6 +456,45 @@ TEST(WallParameters, UnvalidatedPropertiesAreStillChecked) {
   w.set("contact_angle", 45.0);
   w.set("boundary", std::string("free_slip"));
   EXPECT_EQ(make_wall_properties(w, "lid").boundary, WallBoundaryCondition::free_slip);
+}
+
+TEST(WallSet, MirrorImagesCutTheVoronoiCellsAtTheWalls) {
+  // A cell-centred lattice in the corner of a floor and a side wall: with the images, the
+  // cells of the layers on the walls end at the walls and hold h^3 like the others; without
+  // them they are unbounded. (No wall along y: the lattice's ends there stay unbounded.)
+  WallSet set;
+  set.add(std::make_unique<PlaneWall>("floor", Vec3::Zero(), Vec3::UnitZ()),
+          {"floor", WallBoundaryCondition::free_slip, 90.0});
+  set.add(std::make_unique<PlaneWall>("side", Vec3::Zero(), Vec3::UnitX()),
+          {"side", WallBoundaryCondition::free_slip, 90.0});
+  constexpr int kN = 6;
+  constexpr double kH = 0.1;
+  std::vector<Vec3> points;
+  for (int k = 0; k < kN; ++k)
+    for (int j = 0; j < kN; ++j)
+      for (int i = 0; i < kN; ++i) points.push_back(kH * Vec3(i + 0.5, j + 0.5, k + 0.5));
+  const int count = static_cast<int>(points.size());
+  const std::vector<double> alone = voronoi_cell_volumes(points, count, 2 * kH);
+  set.append_mirror_images(points, points.size(), 2 * kH, 0.25 * kH);
+  // Images of the two layers within 2h of each wall: 2 layers of 36 per wall.
+  EXPECT_EQ(points.size(), static_cast<std::size_t>(count + 2 * 2 * kN * kN));
+  const std::vector<double> cut = voronoi_cell_volumes(points, count, 2 * kH);
+  int checked = 0;
+  for (int k = 0; k < kN - 1; ++k)
+    for (int j = 1; j < kN - 1; ++j)
+      for (int i = 0; i < kN - 1; ++i) {
+        const int p = i + kN * (j + kN * k);
+        EXPECT_NEAR(cut[p] / (kH * kH * kH), 1.0, 1e-9) << i << " " << j << " " << k;
+        if (i == 0 || k == 0) {
+          EXPECT_LT(alone[p], 0) << i << " " << j << " " << k;
+        }
+        ++checked;
+      }
+  EXPECT_EQ(checked, 5 * 4 * 5);
+  // A point on a wall (a node) has no image.
+  std::vector<Vec3> node{Vec3(0.5, 0.5, 0.0)};
+  set.append_mirror_images(node, 1, 2 * kH, 0.25 * kH);
+  EXPECT_EQ(node.size(), 1u);
 }
 
 }  // namespace
