@@ -109,8 +109,8 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_choice(v, "density_measure", "kernel", {"kernel", "voronoi"},
              "The density that density_relaxation and the interior_density metric read: kernel = the kernel number "
              "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
-             "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; particles whose cell is unbounded or "
-             "reaches beyond two spacings get no target)");
+             "Voronoi cell (geometry/cells/voronoi_cell_volumes.hpp says why; cells at a wall end at its faces; particles "
+             "whose cell is unbounded or reaches beyond two spacings get no target)");
   add_choice(v, "volume_constraint", "none", {"none", "surface_mesh", "voronoi_cells"},
              "surface_mesh: each step the moves of the particles on the body's surface (the boundary of their alpha "
              "complex) get one common normal offset so that the surface keeps through the move the volume it "
@@ -124,6 +124,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "The fraction of each sweep's summed position change that volume_constraint: voronoi_cells applies "
            "(voronoi_volume_correction.hpp: what 0.5 and 0.7 did)",
            0.01, 1.0);
+  add_choice(v, "volume_constraint_walls", "held", {"held", "along"},
+             "The wall particles in volume_constraint: voronoi_cells: held (not moved, no constraint of their own) or "
+             "along (their cells end at the wall faces, through mirror images, and are constrained like the others; "
+             "they move only along the walls)");
   add_real(v, "volume_constraint_relaxation", 0.1, "",
            "The fraction of the gap between the body surface's volume and the first step's that volume_constraint "
            "closes per step, on top of keeping the volume through the move (volume_constraint.hpp)",
@@ -140,7 +144,8 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
               "their own where the particle is on the free surface or its cell is unbounded or reaches beyond two "
-              "spacings (the walls): the space the particles fill, which the sum of their constant volumes cannot show "
+              "spacings; cells at a wall end at its faces (mirror images of the particles, cell_points): the space the "
+              "particles fill, which the sum of their constant volumes cannot show "
               "(geometry/cells/voronoi_cell_volumes.hpp); measured at each step's pressure step");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
              "The pressure rows of wall particles: neumann = the paper's Eq. 26 (n_w . grad phi from the normal "
@@ -200,10 +205,11 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       voronoi_volume_metric_(p.get<bool>("voronoi_volume_metric")),
       volume_constraint_(p.get<std::string>("volume_constraint") == "surface_mesh"),
       volume_relaxation_(p.get<double>("volume_constraint_relaxation")),
+      voronoi_correction_walls_(p.get<std::string>("volume_constraint_walls") == "along"),
       voronoi_correction_(p.get<std::string>("volume_constraint") == "voronoi_cells"
-                              ? std::make_unique<VoronoiVolumeCorrection>(sim.particles(),
-                                                                          p.get<int>("volume_constraint_sweeps"),
-                                                                          p.get<double>("volume_constraint_step"))
+                              ? std::make_unique<VoronoiVolumeCorrection>(
+                                    sim.particles(), p.get<int>("volume_constraint_sweeps"),
+                                    p.get<double>("volume_constraint_step"), voronoi_held_flags())
                               : nullptr),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       closed_shift_projection_(p.get<std::string>("shift_projection_surface") == "closed"),
@@ -588,11 +594,23 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
           std::vector<char> held(particles.num_owned());
           for (int p = 0; p < particles.num_owned(); ++p) {
             h = std::max(h, particles.spacing()[p]);
-            held[p] = dirichlet_[p] || (particles.flags()[p] & kWallContact);
+            held[p] = (particles.flags()[p] & voronoi_held_flags()) != 0 || on_wall(particles, p);
           }
           // Cells reaching beyond two spacings are those the metric and the density measure
-          // leave out too (target_divergence).
-          last_voronoi_correction_ = voronoi_correction_->apply(sim, held, 2.0 * sim.comm().max(h), move);
+          // leave out too (target_divergence); at walls the cells end at the faces, as there.
+          VoronoiVolumeCorrection::AddImages images;
+          VoronoiVolumeCorrection::Restrict along_walls;
+          if (walls_ && voronoi_correction_walls_) {
+            images = [this, &particles](std::vector<Vec3>& points, double reach) {
+              walls_->append_mirror_images(points, points.size(), reach, kMirrorClosest * min_spacing(particles));
+            };
+            along_walls = [this, &particles](int p, const Vec3& change) {
+              if (!(particles.flags()[p] & kWallContact)) return change;
+              return walls_->tangential_part(particles.position()[p], particles.spacing()[p], change);
+            };
+          }
+          last_voronoi_correction_ =
+              voronoi_correction_->apply(sim, held, 2.0 * sim.comm().max(h), images, along_walls, move);
         };
       max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_,
                                   alpha_ < 1.0 || smoothing_ > 0, walls_, shift_, smoothing_linear_exact_, adjust);
@@ -600,6 +618,25 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
     }
     default: break;
   }
+}
+
+double IncompressibleModule::min_spacing(const ParticleSet& ps) const {
+  double h = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < ps.num_local(); ++p) h = std::min(h, ps.spacing()[p]);
+  return h;
+}
+
+bool IncompressibleModule::on_wall(const ParticleSet& ps, int p) const {
+  return walls_ && walls_->walls().nearest(ps.position()[p]).signed_distance < kMirrorClosest * ps.spacing()[p];
+}
+
+std::vector<Vec3> IncompressibleModule::cell_points(const ParticleSet& ps, double reach) const {
+  // Owned and ghosts, and with walls their mirror images across the faces within reach: the
+  // cells of the particles at a wall then end at its faces (WallsModule::append_mirror_images)
+  // instead of being unbounded, so the metric and the density measure read them too.
+  std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + ps.num_local());
+  if (walls_) walls_->append_mirror_images(points, points.size(), reach, kMirrorClosest * min_spacing(ps));
+  return points;
 }
 
 std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
@@ -611,13 +648,14 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   if (voronoi_density_ || voronoi_volume_metric_) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
-    cell = voronoi_cell_volumes(ps.position(), n, 2.0 * sim.comm().max(h_max));  // owned and ghosts
+    const double reach = 2.0 * sim.comm().max(h_max);
+    cell = voronoi_cell_volumes(cell_points(ps, reach), n, reach);
     // A free-surface particle's cell is not measured even where it is bounded (a dimple of the
     // surface closes it within two spacings): it reaches into the gas. At 12 per edge on the
     // cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their particles' volume,
     // added 0.10% to the metric's sum.
     for (int p = 0; p < n; ++p)
-      if (dirichlet_[p]) cell[p] = -1.0;
+      if (dirichlet_[p] || on_wall(ps, p)) cell[p] = -1.0;
     double filled = 0;
     for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);

@@ -71,6 +71,15 @@ class IncompressibleModule : public Module {
   /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
   /// when beta = 0); sets interior_density_ either way.
   std::vector<double> target_divergence(Simulation& sim);
+  /// The points whose Voronoi cells the metric, the density measure and the volume
+  /// correction read: the local particles' positions, and their images across walls.
+  std::vector<Vec3> cell_points(const ParticleSet& ps, double reach) const;
+  /// A particle nearer than kMirrorClosest spacings to a wall (a node on it) has no mirror
+  /// image, and its cell is not measured (its own volume counts, as for an unbounded cell):
+  /// the image would coincide with it. Cell-centred lattices start half a spacing out.
+  static constexpr double kMirrorClosest = 0.25;
+  bool on_wall(const ParticleSet& ps, int p) const;
+  double min_spacing(const ParticleSet& ps) const;
 
   LaplacianForm laplacian_;
   double alpha_;
@@ -91,6 +100,13 @@ class IncompressibleModule : public Module {
   double volume_target_ = 0;  ///< the body surface's volume at the first constrained step
   VolumeConstraintReport last_volume_constraint_;
   long long volume_constraint_skipped_ = 0;
+  /// volume_constraint_walls: along (the wall particles are constrained and move along the walls,
+  /// their cells ending at the faces) rather than held.
+  bool voronoi_correction_walls_;
+  /// The flags of the particles the Voronoi correction holds.
+  std::int64_t voronoi_held_flags() const {
+    return voronoi_correction_walls_ ? std::int64_t(kFreeSurface) : std::int64_t(kFreeSurface | kWallContact);
+  }
   /// volume_constraint: voronoi_cells (voronoi_volume_correction.hpp; else null), and its last report.
   std::unique_ptr<VoronoiVolumeCorrection> voronoi_correction_;
   VoronoiCorrectionReport last_voronoi_correction_;

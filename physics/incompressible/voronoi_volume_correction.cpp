@@ -10,8 +10,9 @@
 
 namespace ispg {
 
-VoronoiVolumeCorrection::VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step)
-    : sweeps_(sweeps), step_(step) {
+VoronoiVolumeCorrection::VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step,
+                                                 std::int64_t held_flags)
+    : sweeps_(sweeps), step_(step), held_flags_(held_flags) {
   if (sweeps < 1) throw InputError("the Voronoi volume correction needs at least one sweep");
   if (!(step > 0 && step <= 1)) throw InputError("the Voronoi volume correction's step must be in (0, 1]");
   change_ = particles.add_vector({"voronoi_correction", FieldType::Vector, "length",
@@ -19,25 +20,34 @@ VoronoiVolumeCorrection::VoronoiVolumeCorrection(ParticleSet& particles, int swe
 }
 
 VoronoiCorrectionReport VoronoiVolumeCorrection::apply(Simulation& sim, const std::vector<char>& held,
-                                                       double max_extent, std::vector<Vec3>& move) const {
+                                                       double max_extent, const AddImages& add_images,
+                                                       const Restrict& restrict_change, std::vector<Vec3>& move) const {
   auto& ps = sim.particles();
   auto& disc = sim.discretization();
   const int n = ps.num_owned();
   const int local = ps.num_local();
   auto& change = ps.vector(change_);
   // The ghosts' held flags: the same rule as the owners' (the flags are current).
-  std::vector<char> fixed(local);
-  for (int p = 0; p < n; ++p) fixed[p] = held[p];
-  for (int g = n; g < local; ++g) fixed[g] = (ps.flags()[g] & (kFreeSurface | kWallContact)) != 0;
+  std::vector<char> ghost_held(local);
+  for (int p = 0; p < n; ++p) ghost_held[p] = held[p];
+  for (int g = n; g < local; ++g) ghost_held[g] = (ps.flags()[g] & held_flags_) != 0;
 
   VoronoiCorrectionReport report;
-  std::vector<Vec3> x(local);
+  std::vector<Vec3> x;
+  std::vector<char> fixed;
   std::vector<std::vector<VoronoiFacet>> facets;
   for (int sweep = 0; sweep < sweeps_; ++sweep) {
-    // Where the particles go with the moves so far, ghosts included.
+    // Where the particles go with the moves so far, ghosts included, and the images the
+    // caller adds (mirror images across walls), which move with their sources: they are not
+    // moved by the sweep, and the facet between a particle and its own image (the wall face)
+    // does not move with the particle.
     std::copy(move.begin(), move.end(), change.begin());
     disc.update_ghosts(ps, {change_.index});
+    x.resize(local);
     for (int p = 0; p < local; ++p) x[p] = ps.position()[p] + change[p];
+    if (add_images) add_images(x, max_extent);
+    fixed.assign(x.size(), 1);
+    std::copy(ghost_held.begin(), ghost_held.end(), fixed.begin());
     const std::vector<double> cell = voronoi_cell_volumes(x, n, max_extent, &facets);
 
     std::fill(change.begin(), change.end(), Vec3::Zero());
@@ -54,6 +64,7 @@ VoronoiCorrectionReport VoronoiVolumeCorrection::apply(Simulation& sim, const st
       Vec3 own = Vec3::Zero();
       double norm2 = 0;
       for (const VoronoiFacet& f : facets[i]) {
+        if (f.across >= local) continue;  // an image: the wall face, fixed
         const double d = (x[f.across] - x[i]).norm();
         own += f.area / d * (f.centroid - x[i]);
         norm2 += (f.area / d * (x[f.across] - f.centroid)).squaredNorm();
@@ -75,7 +86,7 @@ VoronoiCorrectionReport VoronoiVolumeCorrection::apply(Simulation& sim, const st
     }
     report.worst_after = sim.comm().max(worst);
     for (int p = 0; p < n; ++p)
-      if (!fixed[p]) move[p] += step_ * change[p];
+      if (!fixed[p]) move[p] += step_ * (restrict_change ? restrict_change(p, change[p]) : change[p]);
   }
   return report;
 }

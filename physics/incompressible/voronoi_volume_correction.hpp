@@ -26,8 +26,8 @@
 // position solvers) gave 0.078 / 0.063 / 0.031.
 //
 // Held (not moved, no constraint of their own): the free-surface particles, whose cells
-// reach into the gas and which carry the surface's curvature pressure, and the wall
-// particles, which the wall conditions move. On the cube of cube_to_sphere.yaml (t = 3,
+// reach into the gas and which carry the surface's curvature pressure, and (by default) the
+// wall particles, which the wall conditions move. On the cube of cube_to_sphere.yaml (t = 3,
 // 8 / 10 / 11 / 12 per edge; Voronoi volume against edge^3, radius spread; without the
 // correction +0.07 / +0.08 / +0.29 / +0.06% and 2.2 / 1.8 / 1.5 / 1.9%):
 //   1 sweep, step 0.5 (the defaults)   -0.04 / -0.02 / -0.02 / -0.02% ;    2.0 / 1.1 / 1.5 / 0.7%
@@ -43,10 +43,32 @@
 // the other core in both, so the ratio is noisy); 4 sweeps of the mean took 72 / 121 s at
 // 10 / 11 per edge.
 //
+// Walls (volume_constraint_walls). held: the wall particles are held as above. along: the
+// cells end at the wall faces (mirror images of the particles across them, which move with
+// their sources and are not moved by the sweep; the facet with a particle's own image is the
+// face, which does not move with it), the wall particles are constrained too, and their
+// changes keep only the part along the walls. Measured on the solder cube of tutorial 01
+// (11 per edge, 8 ms; height, width, angle of the shape, level-set volume, Voronoi volume,
+// kinetic energy at the end over its peak; `ispg run tutorials/01_solder_cube_to_cap/case.yaml
+// --set modules.walls.surfaces.pad.contact_angle=A --set modules.incompressible.volume_constraint=
+// voronoi_cells ...`):
+//   120 degrees, without the correction  +1.74%, +0.61%, 120.97, +1.36%, +0.89%, 1.9e-3
+//               held                     +3.54%, -0.70%, 123.68, +1.93%, +0.56%, 2.0e-2
+//               along                    +0.97%, +0.53%, 120.00, +0.85%, +0.37%, 2.9e-4
+//    60 degrees, without the correction  +0.51%, +0.71%,  59.90, +0.49%, +4.03%, 2.0e-3
+//               held                     -1.82%, +8.20%,  55.30, +6.34%, +1.46%, 6.8e-3
+//               along                    burst at t = 2.59 ms (a wall particle at the contact line)
+//               along, step 0.25         +2.57%, -2.23%,  62.40, -1.61%, +1.04%, 7.2e-4
+// At 60 degrees the Voronoi volume without the correction is +4.03% while the level set reads
+// +0.49%: the layer on the pad is sparse (its 240 wall particles' cells average 1.19 times
+// their volume, 3.4% of the drop; the layer above 1.01). So neither is the tutorial's default.
+//
 // Parallel: the cells are those of the owned particles among owned and ghosts (the halo
 // reaches the kernel support, past the two spacings a counted cell may reach); the moves of
 // ghosts come from their owners, and what a constraint asks of a ghost is added to its
 // owner (reverse_add), so the sweep is the same on any number of ranks.
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "framework/core/types.hpp"
@@ -64,15 +86,23 @@ struct VoronoiCorrectionReport {
 
 class VoronoiVolumeCorrection {
  public:
+  /// Appends images to the points (owned, then ghosts, at their moved positions) that shape
+  /// the cells; `reach` is apply's max_extent.
+  using AddImages = std::function<void(std::vector<Vec3>& points, double reach)>;
+  /// The part of owned particle p's change it may take (a wall particle's along the wall).
+  using Restrict = std::function<Vec3(int p, const Vec3& change)>;
+
   /// Registers its scratch field on the particles. step: the fraction of the summed change
-  /// applied per sweep, in (0, 1].
-  VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step);
+  /// applied per sweep, in (0, 1]. held_flags: the particle flags that hold a ghost (its
+  /// owner's `held` is set by the same rule).
+  VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step, std::int64_t held_flags);
 
   /// Adds the correction to `move` (per owned particle). held: per owned particle, 1 = not
-  /// moved and not constrained; the ghosts' are read from the flags (free surface, wall
-  /// contact), which are current after the step's classification. max_extent: a cell
-  /// reaching farther than this from its particle is not constrained. Collective.
+  /// moved and not constrained; the ghosts' are read from the flags, which are current after
+  /// the step's classification. max_extent: a cell reaching farther than this from its
+  /// particle is not constrained. add_images, restrict_change: optional. Collective.
   VoronoiCorrectionReport apply(Simulation& sim, const std::vector<char>& held, double max_extent,
+                                const AddImages& add_images, const Restrict& restrict_change,
                                 std::vector<Vec3>& move) const;
 
   int sweeps() const { return sweeps_; }
@@ -80,6 +110,7 @@ class VoronoiVolumeCorrection {
  private:
   int sweeps_;
   double step_;
+  std::int64_t held_flags_;
   VectorFieldId change_;  ///< scratch: the sweep's move, then its summed change (reverse-added)
 };
 

@@ -55,7 +55,7 @@ Outcome corrected_moves(const Communicator& comm, double jitter, int sweeps = 1,
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double h = ps.spacing()[0];
-  VoronoiVolumeCorrection correction(ps, sweeps, step);
+  VoronoiVolumeCorrection correction(ps, sweeps, step, kFreeSurface);
   std::vector<char> held(n, 0);
   std::vector<Vec3> move(n, Vec3::Zero());
   for (int p = 0; p < n; ++p) {
@@ -70,7 +70,7 @@ Outcome corrected_moves(const Communicator& comm, double jitter, int sweeps = 1,
   }
   sim.discretization().update_ghosts(ps, {ps.find_field("flags")});
   Outcome out;
-  out.report = correction.apply(sim, held, 2 * h, move);
+  out.report = correction.apply(sim, held, 2 * h, {}, {}, move);
   const long long total = comm.sum(static_cast<long long>(n));
   std::vector<double> packed(4 * total, 0.0);
   for (int p = 0; p < n; ++p) {
