@@ -117,7 +117,8 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
              "encloses, relaxed towards the first step's by volume_constraint_relaxation (volume_constraint.hpp says "
              "why and what it measured); a free body only (not with walls). voronoi_cells: after each move, "
              "volume_constraint_sweeps Jacobi sweeps move every bounded Voronoi cell of a particle that is neither on "
-             "the free surface nor at a wall towards the particle's volume, moving those particles only "
+             "the free surface nor at a wall (unless volume_constraint_walls: along) towards the particle's volume, "
+             "moving those particles only "
              "(voronoi_volume_correction.hpp says why and what it measured)");
   add_integer(v, "volume_constraint_sweeps", 1, "Sweeps per step of volume_constraint: voronoi_cells", 1, 20);
   add_real(v, "volume_constraint_step", 0.5, "",
@@ -601,8 +602,9 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
           VoronoiVolumeCorrection::AddImages images;
           VoronoiVolumeCorrection::Restrict along_walls;
           if (walls_ && voronoi_correction_walls_) {
-            images = [this, &particles](std::vector<Vec3>& points, double reach) {
-              walls_->append_mirror_images(points, points.size(), reach, kMirrorClosest * min_spacing(particles));
+            const double closest = mirror_closest(sim);
+            images = [this, closest](std::vector<Vec3>& points, double reach) {
+              walls_->append_mirror_images(points, points.size(), reach, closest);
             };
             along_walls = [this, &particles](int p, const Vec3& change) {
               if (!(particles.flags()[p] & kWallContact)) return change;
@@ -620,22 +622,24 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
   }
 }
 
-double IncompressibleModule::min_spacing(const ParticleSet& ps) const {
+double IncompressibleModule::mirror_closest(const Simulation& sim) const {
+  const auto& ps = sim.particles();
   double h = std::numeric_limits<double>::infinity();
-  for (int p = 0; p < ps.num_local(); ++p) h = std::min(h, ps.spacing()[p]);
-  return h;
+  for (int p = 0; p < ps.num_owned(); ++p) h = std::min(h, ps.spacing()[p]);
+  return kMirrorClosest * sim.comm().min(h);  // the same on every rank
 }
 
 bool IncompressibleModule::on_wall(const ParticleSet& ps, int p) const {
   return walls_ && walls_->walls().nearest(ps.position()[p]).signed_distance < kMirrorClosest * ps.spacing()[p];
 }
 
-std::vector<Vec3> IncompressibleModule::cell_points(const ParticleSet& ps, double reach) const {
+std::vector<Vec3> IncompressibleModule::cell_points(const Simulation& sim, double reach) const {
+  const auto& ps = sim.particles();
   // Owned and ghosts, and with walls their mirror images across the faces within reach: the
   // cells of the particles at a wall then end at its faces (WallsModule::append_mirror_images)
   // instead of being unbounded, so the metric and the density measure read them too.
   std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + ps.num_local());
-  if (walls_) walls_->append_mirror_images(points, points.size(), reach, kMirrorClosest * min_spacing(ps));
+  if (walls_) walls_->append_mirror_images(points, points.size(), reach, mirror_closest(sim));
   return points;
 }
 
@@ -649,7 +653,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     const double reach = 2.0 * sim.comm().max(h_max);
-    cell = voronoi_cell_volumes(cell_points(ps, reach), n, reach);
+    cell = voronoi_cell_volumes(cell_points(sim, reach), n, reach);
     // A free-surface particle's cell is not measured even where it is bounded (a dimple of the
     // surface closes it within two spacings): it reaches into the gas. At 12 per edge on the
     // cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their particles' volume,

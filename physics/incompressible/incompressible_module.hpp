@@ -73,13 +73,14 @@ class IncompressibleModule : public Module {
   std::vector<double> target_divergence(Simulation& sim);
   /// The points whose Voronoi cells the metric, the density measure and the volume
   /// correction read: the local particles' positions, and their images across walls.
-  std::vector<Vec3> cell_points(const ParticleSet& ps, double reach) const;
+  std::vector<Vec3> cell_points(const Simulation& sim, double reach) const;
   /// A particle nearer than kMirrorClosest spacings to a wall (a node on it) has no mirror
   /// image, and its cell is not measured (its own volume counts, as for an unbounded cell):
   /// the image would coincide with it. Cell-centred lattices start half a spacing out.
   static constexpr double kMirrorClosest = 0.25;
   bool on_wall(const ParticleSet& ps, int p) const;
-  double min_spacing(const ParticleSet& ps) const;
+  /// kMirrorClosest times the smallest spacing (collective).
+  double mirror_closest(const Simulation& sim) const;
 
   LaplacianForm laplacian_;
   double alpha_;
