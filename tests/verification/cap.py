@@ -7,7 +7,8 @@ base diameter 2 R sin t up to 90 degrees, else 2R); the contact angle of the fin
 (tan(theta/2) = h / r_b, module cap_shape_reference) within 2 degrees of the imposed one;
 the volume within 0.1%: the particles' volumes are constant, so their sum cannot drift, and
 the volume checked is the one inside the cap's level set at the end against the particles'
-(module cap_shape_reference: cap_level_set_volume_error); the drop at rest: the kinetic
+(module cap_shape_reference: cap_level_set_volume_error; the Voronoi volume, metric
+voronoi_volume with the cells cut at the pad, is recorded); the drop at rest: the kinetic
 energy at the end below 1e-3 of its largest value. Other
 resolutions: --per-edge (benchmarks/cap_sweep.py runs 11, 16 and 21).
 """
@@ -40,6 +41,7 @@ def main():
     summary, history = run(args, label, {
         "modules.walls.surfaces.pad.contact_angle": args.angle,
         "scene.blocks.solder.spacing": repr(1.0 / n),
+        "modules.incompressible.voronoi_volume_metric": "true",
     })
     volume = summary["volume"]["initial"]
     cap = spherical_cap(volume, args.angle)
@@ -52,12 +54,13 @@ def main():
                   height_error=height / cap["height"] - 1, width_error=width / cap["width"] - 1,
                   level_set_volume_error=metric(summary, "cap_level_set_volume_error"),
                   interior_density=metric(summary, "interior_density"),
+                  voronoi_volume_error=metric(summary, "voronoi_volume") / volume - 1,
                   kinetic_energy_end=ke[-1], kinetic_energy_max=max(ke), simulated_time=summary["simulated_time"])
     print("theta %g, %d per edge: height %.5f (cap %.5f, %+.2f%%), width %.5f (cap %.5f, %+.2f%%), angle %.2f, "
-          "level-set volume %+.2f%%, interior density %.3f, KE end/max %.2e" % (
+          "level-set volume %+.2f%%, Voronoi volume %+.2f%%, interior density %.3f, KE end/max %.2e" % (
               args.angle, n, height, cap["height"], 100 * record["height_error"], width, cap["width"],
-              100 * record["width_error"], theta, 100 * record["level_set_volume_error"], record["interior_density"],
-              ke[-1] / max(ke)))
+              100 * record["width_error"], theta, 100 * record["level_set_volume_error"],
+              100 * record["voronoi_volume_error"], record["interior_density"], ke[-1] / max(ke)))
     checks = Checks()
     tag = "(%g degrees, %d per edge)" % (args.angle, n)
     checks.at_most("run completed " + tag, 0 if summary["status"] == "completed" else 1, 0)
@@ -65,7 +68,9 @@ def main():
     checks.at_most("|width error| " + tag, abs(record["width_error"]), 0.01)
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
     # The particles' volumes are constant, so their sum cannot drift: the space they fill is
-    # what is checked (the interior density, relative_density.hpp, is reported only).
+    # what is checked (the interior density, relative_density.hpp, and the Voronoi volume with
+    # the cells cut at the pad, which reads 3.5% more at 60 degrees (README: Wall adhesion),
+    # are reported only).
     checks.at_most("|level-set volume - particles' volume| / particles' " + tag,
                    abs(record["level_set_volume_error"]), 0.001)
     checks.at_most("kinetic energy at the end / largest " + tag, ke[-1] / max(ke), 1e-3)
