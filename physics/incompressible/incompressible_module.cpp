@@ -145,7 +145,7 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_boolean(v, "voronoi_volume_metric", false,
               "Report the metric voronoi_volume: the sum over the particles of their Voronoi cell's volume, or of "
               "their own where the particle is on the free surface or its cell is unbounded or reaches beyond two "
-              "spacings; cells at a wall end at its faces (mirror images of the particles, cell_points): the space the "
+              "spacings; cells at a wall end at its faces (mirror images of the particles, append_wall_images): the space the "
               "particles fill, which the sum of their constant volumes cannot show "
               "(geometry/cells/voronoi_cell_volumes.hpp); measured at each step's pressure step");
   add_choice(v, "wall_rows", "neumann_difference", {"neumann", "neumann_difference", "mirror_continuity"},
@@ -210,7 +210,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       voronoi_correction_(p.get<std::string>("volume_constraint") == "voronoi_cells"
                               ? std::make_unique<VoronoiVolumeCorrection>(
                                     sim.particles(), p.get<int>("volume_constraint_sweeps"),
-                                    p.get<double>("volume_constraint_step"), voronoi_held_flags())
+                                    p.get<double>("volume_constraint_step"))
                               : nullptr),
       mirror_wall_rows_(p.get<std::string>("wall_rows") == "mirror_continuity"),
       closed_shift_projection_(p.get<std::string>("shift_projection_surface") == "closed"),
@@ -592,19 +592,19 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
         adjust = [this, &sim](std::vector<Vec3>& move) {
           const auto& particles = sim.particles();
           double h = 0;
-          std::vector<char> held(particles.num_owned());
-          for (int p = 0; p < particles.num_owned(); ++p) {
-            h = std::max(h, particles.spacing()[p]);
-            held[p] = (particles.flags()[p] & voronoi_held_flags()) != 0 || on_wall(particles, p);
-          }
+          for (int p = 0; p < particles.num_owned(); ++p) h = std::max(h, particles.spacing()[p]);
+          // Owned and ghosts by the same rule (the flags are current after classify).
+          const double closest = mirror_closest(sim);
+          std::vector<char> held(particles.num_local());
+          for (int p = 0; p < particles.num_local(); ++p)
+            held[p] = (particles.flags()[p] & voronoi_held_flags()) != 0 || on_wall(particles, p, closest);
           // Cells reaching beyond two spacings are those the metric and the density measure
           // leave out too (target_divergence); at walls the cells end at the faces, as there.
           VoronoiVolumeCorrection::AddImages images;
           VoronoiVolumeCorrection::Restrict along_walls;
           if (walls_ && voronoi_correction_walls_) {
-            const double closest = mirror_closest(sim);
             images = [this, closest](std::vector<Vec3>& points, double reach) {
-              walls_->append_mirror_images(points, points.size(), reach, closest);
+              append_wall_images(points, reach, closest);
             };
             along_walls = [this, &particles](int p, const Vec3& change) {
               if (!(particles.flags()[p] & kWallContact)) return change;
@@ -629,18 +629,15 @@ double IncompressibleModule::mirror_closest(const Simulation& sim) const {
   return kMirrorClosest * sim.comm().min(h);  // the same on every rank
 }
 
-bool IncompressibleModule::on_wall(const ParticleSet& ps, int p) const {
-  return walls_ && walls_->walls().nearest(ps.position()[p]).signed_distance < kMirrorClosest * ps.spacing()[p];
+bool IncompressibleModule::on_wall(const ParticleSet& ps, int p, double closest) const {
+  return walls_ && walls_->walls().nearest(ps.position()[p]).signed_distance < closest;
 }
 
-std::vector<Vec3> IncompressibleModule::cell_points(const Simulation& sim, double reach) const {
-  const auto& ps = sim.particles();
-  // Owned and ghosts, and with walls their mirror images across the faces within reach: the
-  // cells of the particles at a wall then end at its faces (WallsModule::append_mirror_images)
-  // instead of being unbounded, so the metric and the density measure read them too.
-  std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + ps.num_local());
-  if (walls_) walls_->append_mirror_images(points, points.size(), reach, mirror_closest(sim));
-  return points;
+void IncompressibleModule::append_wall_images(std::vector<Vec3>& points, double reach, double closest) const {
+  // With walls, the mirror images of the points across the faces within reach: the cells of
+  // the particles at a wall then end at its faces (WallsModule::append_mirror_images) instead
+  // of being unbounded, so the metric, the density measure and the correction read them too.
+  if (walls_) walls_->append_mirror_images(points, points.size(), reach, closest);
 }
 
 std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
@@ -653,13 +650,16 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     const double reach = 2.0 * sim.comm().max(h_max);
-    cell = voronoi_cell_volumes(cell_points(sim, reach), n, reach);
+    const double closest = mirror_closest(sim);
+    std::vector<Vec3> points(ps.position().begin(), ps.position().begin() + ps.num_local());  // owned and ghosts
+    append_wall_images(points, reach, closest);
+    cell = voronoi_cell_volumes(points, n, reach);
     // A free-surface particle's cell is not measured even where it is bounded (a dimple of the
     // surface closes it within two spacings): it reaches into the gas. At 12 per edge on the
     // cube of cube_to_sphere.yaml, 8 such cells at t = 3, 1.22 times their particles' volume,
     // added 0.10% to the metric's sum.
     for (int p = 0; p < n; ++p)
-      if (dirichlet_[p] || on_wall(ps, p)) cell[p] = -1.0;
+      if (dirichlet_[p] || on_wall(ps, p, closest)) cell[p] = -1.0;
     double filled = 0;
     for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);

@@ -71,14 +71,16 @@ class IncompressibleModule : public Module {
   /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
   /// when beta = 0); sets interior_density_ either way.
   std::vector<double> target_divergence(Simulation& sim);
-  /// The points whose Voronoi cells the metric, the density measure and the volume
-  /// correction read: the local particles' positions, and their images across walls.
-  std::vector<Vec3> cell_points(const Simulation& sim, double reach) const;
-  /// A particle nearer than kMirrorClosest spacings to a wall (a node on it) has no mirror
-  /// image, and its cell is not measured (its own volume counts, as for an unbounded cell):
-  /// the image would coincide with it. Cell-centred lattices start half a spacing out.
+  /// Appends the points' mirror images across the walls (WallsModule::append_mirror_images;
+  /// nothing without walls), for the cells the metric, the density measure and the volume
+  /// correction read.
+  void append_wall_images(std::vector<Vec3>& points, double reach, double closest) const;
+  /// A particle nearer than `closest` (kMirrorClosest spacings, mirror_closest) to a wall, a
+  /// node on it, has no mirror image, and its cell is not measured (its own volume counts, as
+  /// for an unbounded cell): the image would coincide with it. Cell-centred lattices start
+  /// half a spacing out.
   static constexpr double kMirrorClosest = 0.25;
-  bool on_wall(const ParticleSet& ps, int p) const;
+  bool on_wall(const ParticleSet& ps, int p, double closest) const;
   /// kMirrorClosest times the smallest spacing (collective).
   double mirror_closest(const Simulation& sim) const;
 

@@ -10,9 +10,8 @@
 
 namespace ispg {
 
-VoronoiVolumeCorrection::VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step,
-                                                 std::int64_t held_flags)
-    : sweeps_(sweeps), step_(step), held_flags_(held_flags) {
+VoronoiVolumeCorrection::VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step)
+    : sweeps_(sweeps), step_(step) {
   if (sweeps < 1) throw InputError("the Voronoi volume correction needs at least one sweep");
   if (!(step > 0 && step <= 1)) throw InputError("the Voronoi volume correction's step must be in (0, 1]");
   change_ = particles.add_vector({"voronoi_correction", FieldType::Vector, "length",
@@ -27,10 +26,8 @@ VoronoiCorrectionReport VoronoiVolumeCorrection::apply(Simulation& sim, const st
   const int n = ps.num_owned();
   const int local = ps.num_local();
   auto& change = ps.vector(change_);
-  // The ghosts' held flags: the same rule as the owners' (the flags are current).
-  std::vector<char> ghost_held(local);
-  for (int p = 0; p < n; ++p) ghost_held[p] = held[p];
-  for (int g = n; g < local; ++g) ghost_held[g] = (ps.flags()[g] & held_flags_) != 0;
+  if (static_cast<int>(held.size()) != local)
+    throw Error("VoronoiVolumeCorrection::apply: held must cover the owned particles and the ghosts");
 
   VoronoiCorrectionReport report;
   std::vector<Vec3> x;
@@ -47,7 +44,7 @@ VoronoiCorrectionReport VoronoiVolumeCorrection::apply(Simulation& sim, const st
     for (int p = 0; p < local; ++p) x[p] = ps.position()[p] + change[p];
     if (add_images) add_images(x, max_extent);
     fixed.assign(x.size(), 1);
-    std::copy(ghost_held.begin(), ghost_held.end(), fixed.begin());
+    std::copy(held.begin(), held.end(), fixed.begin());
     const std::vector<double> cell = voronoi_cell_volumes(x, n, max_extent, &facets);
 
     std::fill(change.begin(), change.end(), Vec3::Zero());

@@ -93,13 +93,12 @@ class VoronoiVolumeCorrection {
   using Restrict = std::function<Vec3(int p, const Vec3& change)>;
 
   /// Registers its scratch field on the particles. step: the fraction of the summed change
-  /// applied per sweep, in (0, 1]. held_flags: the particle flags that hold a ghost (its
-  /// owner's `held` is set by the same rule).
-  VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step, std::int64_t held_flags);
+  /// applied per sweep, in (0, 1].
+  VoronoiVolumeCorrection(ParticleSet& particles, int sweeps, double step);
 
-  /// Adds the correction to `move` (per owned particle). held: per owned particle, 1 = not
-  /// moved and not constrained; the ghosts' are read from the flags, which are current after
-  /// the step's classification. max_extent: a cell reaching farther than this from its
+  /// Adds the correction to `move` (per owned particle). held: per owned and ghost particle,
+  /// 1 = not moved and not constrained (the same rule on every rank, so the sweep does not
+  /// depend on the partition). max_extent: a cell reaching farther than this from its
   /// particle is not constrained. add_images, restrict_change: optional. Collective.
   VoronoiCorrectionReport apply(Simulation& sim, const std::vector<char>& held, double max_extent,
                                 const AddImages& add_images, const Restrict& restrict_change,
@@ -110,7 +109,6 @@ class VoronoiVolumeCorrection {
  private:
   int sweeps_;
   double step_;
-  std::int64_t held_flags_;
   VectorFieldId change_;  ///< scratch: the sweep's move, then its summed change (reverse-added)
 };
 

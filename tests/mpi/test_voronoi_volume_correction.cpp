@@ -55,7 +55,7 @@ Outcome corrected_moves(const Communicator& comm, double jitter, int sweeps = 1,
   auto& ps = sim.particles();
   const int n = ps.num_owned();
   const double h = ps.spacing()[0];
-  VoronoiVolumeCorrection correction(ps, sweeps, step, kFreeSurface);
+  VoronoiVolumeCorrection correction(ps, sweeps, step);
   std::vector<char> held(n, 0);
   std::vector<Vec3> move(n, Vec3::Zero());
   for (int p = 0; p < n; ++p) {
@@ -69,8 +69,10 @@ Outcome corrected_moves(const Communicator& comm, double jitter, int sweeps = 1,
     move[p] = jitter * h * jitter_direction(id);
   }
   sim.discretization().update_ghosts(ps, {ps.find_field("flags")});
+  std::vector<char> held_local(held);
+  for (int g = n; g < ps.num_local(); ++g) held_local.push_back((ps.flags()[g] & kFreeSurface) != 0);
   Outcome out;
-  out.report = correction.apply(sim, held, 2 * h, {}, {}, move);
+  out.report = correction.apply(sim, held_local, 2 * h, {}, {}, move);
   const long long total = comm.sum(static_cast<long long>(n));
   std::vector<double> packed(4 * total, 0.0);
   for (int p = 0; p < n; ++p) {
