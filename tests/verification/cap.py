@@ -10,7 +10,7 @@ the volume checked is the one inside the cap's level set at the end against the 
 (module cap_shape_reference: cap_level_set_volume_error; the Voronoi volume, metric
 voronoi_volume with the cells cut at the pad, is recorded); the drop at rest: the kinetic
 energy at the end below 1e-3 of its largest value. Other
-resolutions: --per-edge (benchmarks/cap_sweep.py runs 11, 16 and 21).
+resolutions: --per-edge (benchmarks/run_cap_sweep.sh runs 11, 16 and 21).
 """
 import math
 import sys
