@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "framework/core/error.hpp"
+#include "framework/kernels/kernel_dispatch.hpp"
 #include "framework/kernels/kernel_factory.hpp"
 #include "framework/kernels/kernel_plane_moment.hpp"
 #include "framework/neighbours/cell_list.hpp"
-#include "framework/neighbours/neighbour_search.hpp"
+#include "framework/neighbours/moving_point_neighbours.hpp"
 #include "geometry/surface/curvature_averaging.hpp"
 #include "geometry/surface/layer_curvature.hpp"
 
@@ -18,6 +19,14 @@ namespace {
 // fraction of its support: the level set is then found to round-off (Newton converges
 // quadratically, and most points arrive in three or four of the six iterations).
 constexpr double kNewtonTolerance = 1e-9;
+
+// The colour's neighbour rows are searched once per estimate over the support plus this
+// fraction of it and kept while the points move (moving_point_neighbours.hpp): the Newton
+// steps to the level set, the second pass's images. Searching again at each of the up to
+// 14 evaluations of an estimate took 18% of a cap run's time (tutorial 01, 11 per edge,
+// perf); kept, the surface tension took 0.58 of the time
+// (benchmarks/results/compare-01_solder_cube_to_cap-322f7faa1c62-modified.txt).
+constexpr double kSearchMargin = 0.15;
 }  // namespace
 
 ColourCurvature::ColourCurvature(ColourCurvatureSettings s) : settings_(std::move(s)) {
@@ -63,30 +72,38 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   // curvature of the contact lines (0 in the first pass; wall_images.hpp).
   std::vector<Vec3> direction = in.outward_hint;
   std::vector<double> lateral(total, 0.0), next_lateral(total, 0.0);
-  // C and its derivatives at the points y, point i with support radius[i] (one batched
-  // neighbour query on the largest radius; the kernel vanishes beyond each point's own).
-  // Only the points listed in `points` are evaluated (the others keep a zero sample).
+  // C and its derivatives at the points y, point i with support radius[i] (the kernel
+  // vanishes beyond each point's own). Only the points listed in `points` are evaluated
+  // (the others keep a zero sample).
+  const double reach = *std::max_element(radius.begin(), radius.end());
+  MovingPointNeighbours near(cells, in.position, std::max(reach, a_max), kSearchMargin);
   auto colour_at = [&](const std::vector<Vec3>& y, int order, const std::vector<int>& points) {
-    const double reach = *std::max_element(radius.begin(), radius.end());
-    std::vector<Vec3> at(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) at[i] = y[points[i]];
-    const NeighbourList near = find_neighbours(cells, at.data(), static_cast<int>(at.size()), SearchSupport::sphere(reach));
+    near.follow(y, points);
     std::vector<Colour> c(y.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const int p = points[i];
-      const Vec3 support = Vec3::Constant(radius[p]);
-      for (int k = near.begin(static_cast<int>(i)); k < near.end(static_cast<int>(i)); ++k) {
-        const int J = near.neighbours[k];
-        const Vec3 r = y[p] - in.volume_position[J];
-        if (r.squaredNorm() >= radius[p] * radius[p]) continue;
-        const KernelDerivatives w = kernel_->evaluate(r, support, order);
-        c[p].value += in.volume[J] * w.value;
-        c[p].gradient += in.volume[J] * w.gradient;
-        c[p].hessian += in.volume[J] * w.hessian;
+    dispatch_kernel(*kernel_, [&](auto kernel) {
+      for (int p : points) {
+        const Vec3 support = Vec3::Constant(radius[p]);
+        const double r2_max = radius[p] * radius[p];
+        const auto [first, last] = near.row(p);
+        Colour& sum = c[p];
+        for (const LocalIndex* J = first; J != last; ++J) {
+          const Vec3 r = y[p] - in.volume_position[*J];
+          if (r.squaredNorm() >= r2_max) continue;
+          const double v = in.volume[*J];
+          if (order >= 2) {
+            const KernelDerivatives w = kernel.template evaluate<2>(r, support);
+            sum.value += v * w.value;
+            sum.gradient += v * w.gradient;
+            sum.hessian += v * w.hessian;
+          } else {
+            const KernelDerivatives w = kernel.template evaluate<1>(r, support);
+            sum.value += v * w.value;
+            sum.gradient += v * w.gradient;
+          }
+        }
+        if (!images.empty()) images.add_colour(y[p], direction[p], lateral[p], *kernel_, radius[p], order, sum);
       }
-      if (!images.empty())
-        images.add_colour(y[p], direction[p], lateral[p], *kernel_, radius[p], order, c[p]);
-    }
+    });
     return c;
   };
   std::vector<int> every_point(total);
@@ -95,12 +112,17 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   std::vector<char> valid(total, 1);
   std::vector<double> offset(total, 0.0);        // (y - x) . n_out, for step 5
   std::vector<Vec3> normal(total, Vec3::Zero());  // n_out at every point, for step 5
+  // Where each point's Newton search starts: its particle, and in a later pass the level
+  // set point the pass before found (the images move it by a fraction of a spacing, so
+  // one or two steps find it again, against three or four from the particle).
+  std::vector<Vec3> start = in.position;
+  std::vector<char> from_particle(total, 1);
   auto level_set_curvature = [&]() {
     // 1. The level set C = 1/2 along each point's colour gradient (Newton steps, each at
     // most a quarter of the support, for points that start far from it).
     // A point whose step has fallen below kNewtonTolerance of its support is on the level
     // set to round-off and is not evaluated again, nor is a point found invalid.
-    std::vector<Vec3> y = in.position;
+    std::vector<Vec3> y = start;
     std::fill(valid.begin(), valid.end(), 1);
     std::vector<int> moving = every_point;
     for (int iteration = 0; iteration < 6 && !moving.empty(); ++iteration) {
@@ -118,7 +140,8 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
         // is below what a lattice's edges and corners read (C >= 0.35 on the relaxing
         // cube): with 1/2 they all lost their own curvature, the cube's edges stayed sharp
         // and the run blew up at t = 0.43.
-        if (iteration == 0 && c[p].value < settings_.protrusion_colour) {
+        // (A point that starts on the level set of a pass before passed this test there.)
+        if (iteration == 0 && from_particle[p] && c[p].value < settings_.protrusion_colour) {
           valid[p] = 0;
           continue;
         }
@@ -157,6 +180,10 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
       offset[p] = (y[p] - in.position[p]).dot(normal[p]);
       if (!images.empty()) next_lateral[p] = images.lateral_curvature(y[p], c[p], radius[p]);
       if (p < n) out.normal[p] = normal[p];
+    }
+    for (int p = 0; p < total; ++p) {
+      from_particle[p] = !valid[p];
+      start[p] = valid[p] ? y[p] : in.position[p];
     }
   };
   level_set_curvature();

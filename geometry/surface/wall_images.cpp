@@ -7,7 +7,7 @@
 
 #include "framework/core/constants.hpp"
 #include "framework/core/error.hpp"
-#include "framework/kernels/kernel.hpp"
+#include "framework/kernels/kernel_dispatch.hpp"
 #include "geometry/walls/wall.hpp"
 
 namespace ispg {
@@ -60,37 +60,42 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
       return above > 0 && below > 0 ? std::sqrt(below) - std::sqrt(above) : tangent;
     };
     const double reach_along = 2.0 * std::abs(cot_[w]);  // the shear moves an image by at most this d
-    for (int j : near_[w]) {
-      const double d = (liquid_[j] - q.closest_point).dot(n_w);
-      if (d < 0) continue;  // a particle pushed behind the wall has no image
-      // Culls (they skip only images outside the support): the image lies d behind the
-      // plane, y is q.signed_distance in front of it; along the wall the image is within
-      // |move| (radial) or 2 d |cot| (shear) of the particle.
-      if (d + q.signed_distance >= support) continue;
-      const double move = radial ? radial_move(d) : 0.0;
-      const Vec3 offset = y - liquid_[j];
-      const Vec3 lateral = offset - offset.dot(n_w) * n_w;
-      const double beyond = support + (radial ? std::abs(move) : reach_along * d);
-      if (lateral.squaredNorm() >= beyond * beyond) continue;
-      Vec3 image;
-      double volume = volume_[j];
-      if (radial) {
-        const Vec3 foot = liquid_[j] - d * n_w - centre;  // in the wall's plane, from the centre
-        const double r = foot.norm();
-        const double moved = r + move;
-        if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
-        image = centre + foot * (moved / r) - d * n_w;
-        volume *= moved / r;
-      } else {
-        image = liquid_[j] - 2.0 * d * n_w + d * shear;
+    // The kernel inlined (kernel_dispatch.hpp): this loop runs over every particle near the
+    // wall for every surface point near it, at each Newton step.
+    dispatch_kernel(kernel, [&](auto inline_kernel) {
+      for (int j : near_[w]) {
+        const double d = (liquid_[j] - q.closest_point).dot(n_w);
+        if (d < 0) continue;  // a particle pushed behind the wall has no image
+        // Culls (they skip only images outside the support): the image lies d behind the
+        // plane, y is q.signed_distance in front of it; along the wall the image is within
+        // |move| (radial) or 2 d |cot| (shear) of the particle.
+        if (d + q.signed_distance >= support) continue;
+        const double move = radial ? radial_move(d) : 0.0;
+        const Vec3 offset = y - liquid_[j];
+        const Vec3 lateral = offset - offset.dot(n_w) * n_w;
+        const double beyond = support + (radial ? std::abs(move) : reach_along * d);
+        if (lateral.squaredNorm() >= beyond * beyond) continue;
+        Vec3 image;
+        double volume = volume_[j];
+        if (radial) {
+          const Vec3 foot = liquid_[j] - d * n_w - centre;  // in the wall's plane, from the centre
+          const double r = foot.norm();
+          const double moved = r + move;
+          if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
+          image = centre + foot * (moved / r) - d * n_w;
+          volume *= moved / r;
+        } else {
+          image = liquid_[j] - 2.0 * d * n_w + d * shear;
+        }
+        const Vec3 r = y - image;
+        if (r.squaredNorm() >= a2) continue;
+        const KernelDerivatives k =
+            order >= 2 ? inline_kernel.template evaluate<2>(r, a) : inline_kernel.template evaluate<1>(r, a);
+        c.value += volume * k.value;
+        c.gradient += volume * k.gradient;
+        if (order >= 2) c.hessian += volume * k.hessian;
       }
-      const Vec3 r = y - image;
-      if (r.squaredNorm() >= a2) continue;
-      const KernelDerivatives k = kernel.evaluate(r, a, order);
-      c.value += volume * k.value;
-      c.gradient += volume * k.gradient;
-      c.hessian += volume * k.hessian;
-    }
+    });
   }
 }
 

@@ -42,7 +42,7 @@
 // 8 spacings reaches images up to half a cap's height behind the wall, where that matters:
 // on a lattice cap of volume 1 at 60 degrees (11 per edge), 0.45 behind the wall the
 // images' surface is 0.10 inside the sphere's, and the curvature within three spacings of
-// the wall came out 6.9% high (120 degrees: 3.5% low). Drops on a wall without gravity
+// the wall came out 6.6% high (120 degrees: 3.5% low). Drops on a wall without gravity
 // come to rest as spherical caps, so the sphere option moves each image by the sphere's
 // own widening instead: the sphere that meets the wall at theta on the contact line of
 // radius r_b = 1 / k + d_y cot(theta) (k the lateral curvature at the point, d_y its height)
@@ -51,8 +51,8 @@
 // r_s(d) (the same to second order; where the sphere does not reach a depth, or the
 // contact line is concave, the tangent move stands). Measured on the same lattice caps
 // (tests/unit/test_wall_images.cpp, mean curvature bias within three spacings of the wall,
-// tangent against sphere): 60 degrees +6.85% / +0.89%, 90 -0.24% / -0.24% (the two
-// coincide), 120 -3.52% / -1.76%, 150 -3.44% / -3.05%.
+// tangent against sphere): 60 degrees +6.64% / +0.64%, 90 -0.24% / -0.24% (the two
+// coincide), 120 -3.53% / -1.76%, 150 -3.45% / -3.06%.
 // Walls are taken through their tangent plane at the point's closest wall point: exact for
 // planes, first order near curved walls and box edges.
 #include <vector>

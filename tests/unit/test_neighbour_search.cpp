@@ -1,6 +1,6 @@
 // Neighbour search against brute force: cell list queries (sphere, ellipsoid, box),
 // the open-support boundary on lattices, degenerate clouds, cell sorting and the
-// Verlet skin.
+// Verlet skin, and the rows kept for moving evaluation points.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include "framework/core/error.hpp"
 #include "framework/neighbours/cell_list.hpp"
 #include "framework/neighbours/cell_sort.hpp"
+#include "framework/neighbours/moving_point_neighbours.hpp"
 #include "framework/neighbours/neighbour_search.hpp"
 #include "framework/particles/particle_set.hpp"
 
@@ -358,6 +359,36 @@ TEST(NeighbourSearchSkin, ZeroSkinRebuildsOnAnyMovement) {
   EXPECT_FALSE(search.needs_rebuild(ps));
   ps.position()[7].z() += 1e-12;
   EXPECT_TRUE(search.needs_rebuild(ps));
+}
+
+// Points that move by less than the margin keep their rows; points that move farther are
+// searched again; at every stage each row holds every particle within the support of the
+// point's current position (against brute force).
+TEST(MovingPointNeighbours, RowsHoldTheSupportWhilePointsMove) {
+  const std::vector<Vec3> particles = random_cloud(3000, Vec3::Zero(), Vec3(1.0, 1.0, 0.6), 7);
+  std::vector<Vec3> y = random_cloud(200, Vec3(0.1, 0.1, 0.1), Vec3(0.9, 0.9, 0.5), 8);
+  const double support = 0.12;
+  const CellList cells(particles.data(), static_cast<int>(particles.size()), Vec3::Constant(support));
+  MovingPointNeighbours near(cells, y, support, 0.15);
+  std::vector<int> all(y.size());
+  std::iota(all.begin(), all.end(), 0);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double step : {0.0, 0.3 * 0.15 * support, 2.0 * 0.15 * support, 0.3 * 0.15 * support}) {
+    for (Vec3& p : y) p += step * Vec3(u(rng), u(rng), u(rng)).normalized();
+    near.follow(y, all);
+    for (std::size_t p = 0; p < y.size(); ++p) {
+      const auto [first, last] = near.row(static_cast<int>(p));
+      const std::set<int> listed(first, last);
+      for (std::size_t j = 0; j < particles.size(); ++j)
+        if ((particles[j] - y[p]).norm() < support) {
+          EXPECT_TRUE(listed.count(static_cast<int>(j))) << p << " " << j;
+        }
+    }
+  }
+  // The two small moves stay within the margin of where the rows were searched; the large
+  // one leaves it for every point.
+  EXPECT_EQ(near.searched_again(), static_cast<int>(y.size()));
 }
 
 }  // namespace

@@ -94,14 +94,14 @@ Errors curvature_errors(const Cap& cap, const SurfaceCurvature& c, double h) {
 class CapOnWall : public ::testing::TestWithParam<std::tuple<double, int>> {};
 
 // Measured (mean |kappa R / 2 - 1| within three spacings of the wall, with images / without):
-// 60 degrees 6.9% / 36%, 90 1.0% / 51%, 120 3.5% / 20%, 150 3.4% / 2.2% (elsewhere on the cap
+// 60 degrees 6.6% / 36%, 90 1.0% / 51%, 120 3.5% / 20%, 150 3.4% / 2.2% (elsewhere on the cap
 // 0.8-3.0% with images). At 150 degrees the wetted disc is small and the wall hardly
 // matters. At 30 degrees the cap is 3.9 spacings high, thinner than the support: 63% near
 // the wall (support 8, averaging 3), so the colour estimator does not resolve it at this
 // resolution (not tested here). The sphere continuation (wall_images.hpp) takes the mean
-// bias near the wall from +6.85%, -0.24%, -3.52%, -3.44% to +0.89%, -0.24%, -1.76%, -3.05%
-// (mean error 1.7%, 1.0%, 1.8%, 3.1%); at 16 per edge from +9.38%, -0.37%, -4.12%, -4.39%
-// to +0.80%, -0.37%, -2.11%, -3.79% (mean error 0.8%, 0.7%, 2.1%, 3.8%).
+// bias near the wall from +6.64%, -0.24%, -3.53%, -3.45% to +0.64%, -0.24%, -1.76%, -3.06%
+// (mean error 1.4%, 1.0%, 1.8%, 3.1%); at 16 per edge from +9.31%, -0.37%, -4.12%, -4.40%
+// to +0.75%, -0.37%, -2.12%, -3.80% (mean error 0.8%, 0.7%, 2.1%, 3.8%).
 TEST_P(CapOnWall, ImagesAtTheContactAngleKeepTheSphereDownToTheWall) {
   const double degrees = std::get<0>(GetParam()), theta = degrees * kPi / 180;
   const int per_edge = std::get<1>(GetParam());  // 11: the tutorial's particles per edge of a unit cube
