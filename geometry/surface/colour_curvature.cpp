@@ -24,8 +24,9 @@ constexpr double kNewtonTolerance = 1e-9;
 // fraction of it and kept while the points move (moving_point_neighbours.hpp): the Newton
 // steps to the level set, the second pass's images. Searching again at each of the up to
 // 14 evaluations of an estimate took 18% of a cap run's time (tutorial 01, 11 per edge,
-// perf); kept, the surface tension took 0.58 of the time
-// (benchmarks/results/compare-01_solder_cube_to_cap-322f7faa1c62-modified.txt).
+// perf); kept, with the kernel inlined, the surface tension took 0.58 of the time
+// (benchmarks/results/compare-01_solder_cube_to_cap-322f7faa1c62-modified.txt, a build
+// whose second pass started from the first's points).
 constexpr double kSearchMargin = 0.15;
 }  // namespace
 
@@ -112,17 +113,12 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   std::vector<char> valid(total, 1);
   std::vector<double> offset(total, 0.0);        // (y - x) . n_out, for step 5
   std::vector<Vec3> normal(total, Vec3::Zero());  // n_out at every point, for step 5
-  // Where each point's Newton search starts: its particle, and in a later pass the level
-  // set point the pass before found (the images move it by a fraction of a spacing, so
-  // one or two steps find it again, against three or four from the particle).
-  std::vector<Vec3> start = in.position;
-  std::vector<char> from_particle(total, 1);
   auto level_set_curvature = [&]() {
     // 1. The level set C = 1/2 along each point's colour gradient (Newton steps, each at
     // most a quarter of the support, for points that start far from it).
     // A point whose step has fallen below kNewtonTolerance of its support is on the level
     // set to round-off and is not evaluated again, nor is a point found invalid.
-    std::vector<Vec3> y = start;
+    std::vector<Vec3> y = in.position;
     std::fill(valid.begin(), valid.end(), 1);
     std::vector<int> moving = every_point;
     for (int iteration = 0; iteration < 6 && !moving.empty(); ++iteration) {
@@ -140,8 +136,7 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
         // is below what a lattice's edges and corners read (C >= 0.35 on the relaxing
         // cube): with 1/2 they all lost their own curvature, the cube's edges stayed sharp
         // and the run blew up at t = 0.43.
-        // (A point that starts on the level set of a pass before passed this test there.)
-        if (iteration == 0 && from_particle[p] && c[p].value < settings_.protrusion_colour) {
+        if (iteration == 0 && c[p].value < settings_.protrusion_colour) {
           valid[p] = 0;
           continue;
         }
@@ -180,10 +175,6 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
       offset[p] = (y[p] - in.position[p]).dot(normal[p]);
       if (!images.empty()) next_lateral[p] = images.lateral_curvature(y[p], c[p], radius[p]);
       if (p < n) out.normal[p] = normal[p];
-    }
-    for (int p = 0; p < total; ++p) {
-      from_particle[p] = !valid[p];
-      start[p] = valid[p] ? y[p] : in.position[p];
     }
   };
   level_set_curvature();
@@ -224,7 +215,17 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   } else if (settings_.averaging_radius > 0) {
     out.mean_curvature = average_curvature(in.position, in.outward_hint, kappa, valid, n, settings_.averaging_radius);
   } else {
-    for (int p = 0; p < n; ++p) out.mean_curvature[p] = kappa[p];
+    // No averaging: a point without an estimate of its own (a protrusion, no level set
+    // near it) still takes its valid neighbours' average, over half the support, as it
+    // would with averaging; a curvature of 0 would give it the ambient pressure, and the
+    // pressure gradient towards it would draw liquid out (tutorial 01 at 60 degrees
+    // without averaging had up to 4 such points at a time near the contact line).
+    bool any_invalid = false;
+    for (int p = 0; p < n; ++p) any_invalid = any_invalid || !valid[p];
+    const std::vector<double> fill =
+        any_invalid ? average_curvature(in.position, in.outward_hint, kappa, valid, n, 0.5 * settings_.support_radius)
+                    : std::vector<double>();
+    for (int p = 0; p < n; ++p) out.mean_curvature[p] = valid[p] ? kappa[p] : fill[p];
   }
   if (settings_.layer_weight > 0) {
     const std::vector<double> layer = layer_curvature(in.position, normal, offset, valid, n, settings_.layer_radius);

@@ -6,13 +6,14 @@
 //  1. the point x_s of the level set along the particle's normal, by Newton steps on C
 //     (the particles lie inside the liquid's boundary, about half a spacing for
 //     cell-centred particles: the level set is the boundary of the particles' volume,
-//     where the drop's radius is, not the layer of particle centres); a second pass (the
-//     images of wall_images.hpp following the contact lines) starts from the first
-//     pass's point. The level set point reached depends a little on where the search
-//     starts (it follows the gradient): on the lattice cap of test_wall_images at 60
-//     degrees, 12 of 377 points had not converged from their particles in the first
-//     pass's six steps; started from the first pass's points, the bias within three
-//     spacings of the wall went from +0.89% to +0.64%, elsewhere unchanged;
+//     where the drop's radius is, not the layer of particle centres); every pass starts
+//     from the particles. (The point reached depends a little on where the search starts:
+//     it follows the gradient. Starting the second pass, that of wall_images.hpp's curved
+//     contact lines, from the first pass's points saves Newton steps, but on the lattice
+//     cap of test_wall_images at 60 degrees it took the bias within three spacings of the
+//     wall from +0.89% to +0.64%, and tutorial 01 at 8 ms from h +0.51%, w +0.71%, 59.90
+//     degrees to +1.15%, +0.85%, 60.15 at 60 degrees and from +1.74%, +0.61%, 120.97 to
+//     +2.02%, +0.55%, 121.25 at 120.);
 //  2. kappa = div n_out at x_s, n_out = -grad C / |grad C|:
 //       kappa = -(|g|^2 tr H - g^T H g) / |g|^3,   g = grad C,  H = Hess C,
 //     corrected for the smoothing's shrinkage of convex bodies (colour_curvature.cpp);

@@ -33,7 +33,9 @@
 // spacings of the wall). So, given the curvature k of the surface's section parallel to the
 // wall at the point (from a first pass), the images move radially about that section's
 // centre of curvature instead: r -> r + 2 d cot(theta) (sign(k) for a concave line), with
-// their volumes times r'/r, the Jacobian that keeps the image liquid as dense.
+// their volumes times r'/r, the Jacobian that keeps the image liquid as dense; where the
+// map widens a particle's cell to an arc longer than a spacing (near the centre), its image
+// is that many images along the arc (wall_images.cpp says why).
 //
 // Sphere continuation (ContactLineContinuation::sphere). The radial move by 2 d cot(theta)
 // continues the surface's section r(d) (d the height above the wall) as r(-d) only to
@@ -42,7 +44,7 @@
 // 8 spacings reaches images up to half a cap's height behind the wall, where that matters:
 // on a lattice cap of volume 1 at 60 degrees (11 per edge), 0.45 behind the wall the
 // images' surface is 0.10 inside the sphere's, and the curvature within three spacings of
-// the wall came out 6.6% high (120 degrees: 3.5% low). Drops on a wall without gravity
+// the wall came out 6.9% high (120 degrees: 3.5% low). Drops on a wall without gravity
 // come to rest as spherical caps, so the sphere option moves each image by the sphere's
 // own widening instead: the sphere that meets the wall at theta on the contact line of
 // radius r_b = 1 / k + d_y cot(theta) (k the lateral curvature at the point, d_y its height)
@@ -51,8 +53,19 @@
 // r_s(d) (the same to second order; where the sphere does not reach a depth, or the
 // contact line is concave, the tangent move stands). Measured on the same lattice caps
 // (tests/unit/test_wall_images.cpp, mean curvature bias within three spacings of the wall,
-// tangent against sphere): 60 degrees +6.64% / +0.64%, 90 -0.24% / -0.24% (the two
-// coincide), 120 -3.53% / -1.76%, 150 -3.45% / -3.06%.
+// tangent against sphere): 60 degrees +6.90% / +0.94%, 90 -0.24% / -0.24% (the two
+// coincide), 120 -3.52% / -1.76%, 150 -3.44% / -3.05%.
+// First-layer lift (WettingWall::first_layer_lift). The walls keep particles at least half a
+// spacing off them, so in a run the first layer floats above the h/2 of a lattice: 0.57-0.60 h
+// on average in tutorial 01's caps at 8-20 ms, the next layers at 1.49-1.55 h and 2.46-2.48
+// h. Reflected across the wall's plane, the images then leave a gap of twice the lift
+// between the liquid and its continuation, which the colour reads as a neck at the wall:
+// on the lattice caps of test_wall_images with the first layer raised by 0.1 h (the second
+// by 0.05 h), the curvature within three spacings of the wall at 60 degrees fell from
+// -1.2% to -5.4% against the rest of the cap, so the liquid is drawn towards the contact
+// line (at 120 degrees, where the wetted disc is narrower, from -0.5% to 0.0%). Raising the
+// reflection plane by the layer's mean lift (the mean of d - s/2 over the particles within
+// their own spacing s = V^(1/3) of the wall, at most the smallest such d) closes the gap.
 // Walls are taken through their tangent plane at the point's closest wall point: exact for
 // planes, first order near curved walls and box edges.
 #include <vector>
@@ -75,6 +88,9 @@ struct WettingWall {
   const Wall* wall = nullptr;
   double contact_angle = 0.0;  ///< radians, through the liquid, in (0, pi)
   ContactLineContinuation continuation = ContactLineContinuation::sphere;  ///< as wall_adhesion's default
+  /// The fraction of the first layer's lift the reflection plane is raised by (the
+  /// header: first-layer lift); 0 reflects across the wall's own plane.
+  double first_layer_lift = 0.0;
 };
 
 /// The colour function and its derivatives at one point.
@@ -113,9 +129,11 @@ class WallImages {
  private:
   std::vector<WettingWall> walls_;
   std::vector<double> cot_;                ///< cot(theta) per wall
+  std::vector<double> lift_;               ///< the first layer's lift per wall (a length)
   std::vector<std::vector<int>> near_;     ///< per wall, the liquid particles within reach of it
   const std::vector<Vec3>& liquid_;
   const std::vector<double>& volume_;
+  std::vector<double> spacing_;  ///< V^(1/3) per liquid particle
 };
 
 }  // namespace ispg

@@ -43,6 +43,7 @@ class WallAdhesionModule : public Module {
  private:
   bool shear_;
   ContactLineContinuation continuation_;
+  double first_layer_lift_;
   const WallsModule* walls_ = nullptr;
 };
 

@@ -94,14 +94,14 @@ Errors curvature_errors(const Cap& cap, const SurfaceCurvature& c, double h) {
 class CapOnWall : public ::testing::TestWithParam<std::tuple<double, int>> {};
 
 // Measured (mean |kappa R / 2 - 1| within three spacings of the wall, with images / without):
-// 60 degrees 6.6% / 36%, 90 1.0% / 51%, 120 3.5% / 20%, 150 3.4% / 2.2% (elsewhere on the cap
+// 60 degrees 6.9% / 36%, 90 1.0% / 51%, 120 3.5% / 20%, 150 3.4% / 2.2% (elsewhere on the cap
 // 0.8-3.0% with images). At 150 degrees the wetted disc is small and the wall hardly
 // matters. At 30 degrees the cap is 3.9 spacings high, thinner than the support: 63% near
 // the wall (support 8, averaging 3), so the colour estimator does not resolve it at this
 // resolution (not tested here). The sphere continuation (wall_images.hpp) takes the mean
-// bias near the wall from +6.64%, -0.24%, -3.53%, -3.45% to +0.64%, -0.24%, -1.76%, -3.06%
-// (mean error 1.4%, 1.0%, 1.8%, 3.1%); at 16 per edge from +9.31%, -0.37%, -4.12%, -4.40%
-// to +0.75%, -0.37%, -2.12%, -3.80% (mean error 0.8%, 0.7%, 2.1%, 3.8%).
+// bias near the wall from +6.90%, -0.24%, -3.52%, -3.44% to +0.94%, -0.24%, -1.76%, -3.05%
+// (mean error 1.8%, 1.0%, 1.8%, 3.1%); at 16 per edge from +9.45%, -0.37%, -4.12%, -4.39%
+// to +1.14%, -0.37%, -2.11%, -3.79% (mean error 1.1%, 0.7%, 2.1%, 3.8%).
 TEST_P(CapOnWall, ImagesAtTheContactAngleKeepTheSphereDownToTheWall) {
   const double degrees = std::get<0>(GetParam()), theta = degrees * kPi / 180;
   const int per_edge = std::get<1>(GetParam());  // 11: the tutorial's particles per edge of a unit cube
@@ -145,6 +145,44 @@ TEST_P(CapOnWall, ImagesAtTheContactAngleKeepTheSphereDownToTheWall) {
 // The sweep's angles at the coarse and the middle resolution of issue 5 (11 and 16 per edge).
 INSTANTIATE_TEST_SUITE_P(Angles, CapOnWall,
                          ::testing::Combine(::testing::Values(60.0, 90.0, 120.0, 150.0), ::testing::Values(11, 16)));
+
+// A cap lifted off the wall by a tenth of a spacing, as the first layer of a run floats
+// (wall_images.hpp: first-layer lift): reflected across the raised plane, its curvature is
+// that of the cap on the wall, point for point; reflected across the wall's own plane, the
+// gap reads as a neck at the wall and the curvature there falls. (Point for point to 1e-4,
+// not to round-off: the image of a particle within half a spacing of a contact line's
+// centre of curvature lies on a ring whose direction from the centre is set by round-off
+// (wall_images.cpp); measured 5.1e-5.)
+TEST(WallImages, ALiftedLayerIsReflectedAcrossItsOwnPlane) {
+  const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
+  const double h = 1.0 / 11, theta = 60 * kPi / 180;
+  const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 0.0});
+  Cap on_wall = lattice_cap(theta, h);
+  on_wall.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere}};
+  const SurfaceCurvature reference = colour.estimate(on_wall.points);
+  Cap lifted = on_wall;
+  for (Vec3& x : lifted.points.volume_position) x.z() += 0.1 * h;
+  for (Vec3& x : lifted.points.position) x.z() += 0.1 * h;
+  lifted.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere, 1.0}};
+  const SurfaceCurvature raised = colour.estimate(lifted.points);
+  lifted.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere, 0.0}};
+  const SurfaceCurvature plain = colour.estimate(lifted.points);
+  double largest = 0, near_plain = 0, near_reference = 0;
+  int near = 0;
+  for (std::size_t p = 0; p < reference.mean_curvature.size(); ++p) {
+    largest = std::max(largest, std::abs(raised.mean_curvature[p] / reference.mean_curvature[p] - 1));
+    if (on_wall.height[p] < 3 * h) {
+      near_plain += plain.mean_curvature[p];
+      near_reference += reference.mean_curvature[p];
+      ++near;
+    }
+  }
+  std::printf("lifted by 0.1 h: largest relative difference %.2e across the raised plane; within 3 h of the wall "
+              "the mean curvature across the wall's own plane is %+.2f%% of the cap's on the wall\n",
+              largest, 100 * (near_plain / near_reference - 1));
+  EXPECT_LT(largest, 1e-4);
+  EXPECT_LT(near_plain / near_reference - 1, -0.02);
+}
 
 TEST(WallImages, RefuseAnAngleOutsideTheOpenRange) {
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
