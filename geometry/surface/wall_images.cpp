@@ -13,7 +13,8 @@
 namespace ispg {
 
 namespace {
-// At most this many images per particle along the arc its cell maps to (wall_images.cpp).
+// At most this many images per particle along the arc its cell maps to (add_colour says
+// why there are several); a longer arc gets them more than a spacing apart.
 constexpr int kMaxArcImages = 64;
 
 }  // namespace
