@@ -76,8 +76,10 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
   // C and its derivatives at the points y, point i with support radius[i] (the kernel
   // vanishes beyond each point's own). Only the points listed in `points` are evaluated
   // (the others keep a zero sample).
-  const double reach = *std::max_element(radius.begin(), radius.end());
-  MovingPointNeighbours near(cells, in.position, std::max(reach, a_max), kSearchMargin);
+  // The largest support any pass uses (a second pass on the scale of the surface may grow
+  // a point's support up to a_max).
+  const double reach = settings_.curvature_scale > 0 ? a_max : settings_.support_radius;
+  MovingPointNeighbours near(cells, in.position, reach, kSearchMargin);
   auto colour_at = [&](const std::vector<Vec3>& y, int order, const std::vector<int>& points) {
     near.follow(y, points);
     std::vector<Colour> c(y.size());

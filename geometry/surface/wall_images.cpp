@@ -30,12 +30,14 @@ WallImages::WallImages(std::vector<WettingWall> walls, const std::vector<Vec3>& 
     if (!(w.contact_angle > 0 && w.contact_angle < kPi))
       throw InputError("wall images: the contact angle of wall '" + w.wall->name() + "' must lie in (0, 180) degrees");
     cot_.push_back(std::cos(w.contact_angle) / std::sin(w.contact_angle));
+    std::vector<double> distance(liquid_.size());
+    for (std::size_t j = 0; j < liquid_.size(); ++j) distance[j] = w.wall->signed_distance(liquid_[j]);
     // The first layer's lift (header): the mean of d - s / 2 over the particles within one
     // own spacing s = V^(1/3) of the wall, at most the smallest such d.
     double lift = 0, layer_volume = 0, closest = reach;
     if (w.first_layer_lift > 0)
       for (std::size_t j = 0; j < liquid_.size(); ++j) {
-        const double d = w.wall->signed_distance(liquid_[j]), s = spacing_[j];
+        const double d = distance[j], s = spacing_[j];
         if (d >= 0 && d < s) {
           lift += volume_[j] * (d - 0.5 * s);
           layer_volume += volume_[j];
@@ -46,7 +48,7 @@ WallImages::WallImages(std::vector<WettingWall> walls, const std::vector<Vec3>& 
     // The particles within reach of the raised plane.
     std::vector<int> near;
     for (std::size_t j = 0; j < liquid_.size(); ++j)
-      if (w.wall->signed_distance(liquid_[j]) - lift_.back() < reach) near.push_back(static_cast<int>(j));
+      if (distance[j] - lift_.back() < reach) near.push_back(static_cast<int>(j));
     near_.push_back(std::move(near));
   }
 }
@@ -103,55 +105,54 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         const double beyond = support + (radial ? std::abs(move) : reach_along * d);
         if (!radial && lateral.squaredNorm() >= beyond * beyond) continue;
         double volume = volume_[j];
-        // The images of this particle: one, or (radial) several along an arc.
-        Vec3 images[kMaxArcImages];
-        int count = 1;
-        if (radial) {
-          const Vec3 foot = liquid_[j] - d * n_w - centre;  // in the wall's plane, from the centre
-          // The map r -> r + move widens the particle's cell (width s = V^(1/3), angle
-          // s / r about the centre) by the Jacobian (r + move) / r. A cell that reaches the
-          // centre (r < s/2) is taken as one at s/2, and its angle grows to the whole circle
-          // as r goes to 0. One image would carry that widened volume at a single point (a
-          // particle 1e-3 s from the centre of a lattice cap took 1e12 times its volume:
-          // tests/unit/test_wall_images.cpp, a lifted layer), so the images are spread
-          // along the arc the cell maps to, one per particle spacing of it, the volume
-          // shared. (Two spacings apart, a quarter of the tutorial's colour support, the
-          // 60-degree cap of tutorial 01 ended at h +1.15%, w +1.10% at 7.5 ms, against
-          // +0.67%, +0.67% at 8 ms: benchmarks/results/cap-11-per-edge-first-layer-and-arc-images-52e92ca.txt.)
-          const double s = spacing_[j];
-          const double r2 = foot.squaredNorm();
-          // The cull: away from the centre the arc reaches at most s/2 + |move| beyond the
-          // radial image (its half length (s / r)(r + move) / 2 with r >= s/2).
-          const double arc_beyond = beyond + 0.5 * s + std::abs(move);
-          if (r2 >= 0.25 * s * s && lateral.squaredNorm() >= arc_beyond * arc_beyond) continue;
-          const double r = std::sqrt(r2);
-          const double moved = r + move;
-          if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
-          const double r_cell = std::max(r, 0.5 * s);
-          const double angle = r < 0.5 * s ? 2.0 + (2.0 * kPi - 2.0) * (1.0 - 2.0 * r / s) : s / r;
-          count = std::clamp(static_cast<int>(std::ceil(angle * moved / s)), 1, kMaxArcImages);
-          volume *= (r_cell + move) / r_cell / count;
-          const Vec3 e_r = foot / r;
-          if (count == 1) {
-            images[0] = centre + moved * e_r - d * n_w;
-          } else {
-            const Vec3 e_t = n_w.cross(e_r);
-            for (int i = 0; i < count; ++i) {
-              const double beta = angle * ((i + 0.5) / count - 0.5);
-              images[i] = centre + moved * (std::cos(beta) * e_r + std::sin(beta) * e_t) - d * n_w;
-            }
-          }
-        } else {
-          images[0] = liquid_[j] - 2.0 * d * n_w + d * shear;
-        }
-        for (int i = 0; i < count; ++i) {
-          const Vec3 r = y - images[i];
-          if (r.squaredNorm() >= a2) continue;
+        // One image's colour (the volume is the particle's share of it).
+        const auto add_image = [&](const Vec3& image) {
+          const Vec3 r = y - image;
+          if (r.squaredNorm() >= a2) return;
           const KernelDerivatives kw =
               order >= 2 ? inline_kernel.template evaluate<2>(r, a) : inline_kernel.template evaluate<1>(r, a);
           c.value += volume * kw.value;
           c.gradient += volume * kw.gradient;
           if (order >= 2) c.hessian += volume * kw.hessian;
+        };
+        if (!radial) {
+          add_image(liquid_[j] - 2.0 * d * n_w + d * shear);
+          continue;
+        }
+        const Vec3 foot = liquid_[j] - d * n_w - centre;  // in the wall's plane, from the centre
+        // The map r -> r + move widens the particle's cell (width s = V^(1/3), angle
+        // s / r about the centre) by the Jacobian (r + move) / r. A cell that reaches the
+        // centre (r < s/2) is taken as one at s/2, and its angle grows to the whole circle
+        // as r goes to 0. One image would carry that widened volume at a single point (a
+        // particle 1e-3 s from the centre of a lattice cap took 1e12 times its volume:
+        // tests/unit/test_wall_images.cpp, a lifted layer), so the images are spread
+        // along the arc the cell maps to, one per particle spacing of it, the volume
+        // shared. (Two spacings apart, a quarter of the tutorial's colour support, the
+        // 60-degree cap of tutorial 01 stood at h +1.15%, w +1.13% at 7.7 ms, against
+        // +0.67%, +0.67% at 8 ms one spacing apart:
+        // benchmarks/results/cap-11-per-edge-first-layer-and-arc-images-52e92ca.txt.)
+        const double s = spacing_[j];
+        const double r2 = foot.squaredNorm();
+        // The cull: away from the centre the arc reaches at most s/2 + |move| beyond the
+        // radial image (its half length (s / r)(r + move) / 2 with r >= s/2).
+        const double arc_beyond = beyond + 0.5 * s + std::abs(move);
+        if (r2 >= 0.25 * s * s && lateral.squaredNorm() >= arc_beyond * arc_beyond) continue;
+        const double r = std::sqrt(r2);
+        const double moved = r + move;
+        if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
+        const double r_cell = std::max(r, 0.5 * s);
+        const double angle = r < 0.5 * s ? 2.0 + (2.0 * kPi - 2.0) * (1.0 - 2.0 * r / s) : s / r;
+        const int count = std::clamp(static_cast<int>(std::ceil(angle * moved / s)), 1, kMaxArcImages);
+        volume *= (r_cell + move) / r_cell / count;
+        const Vec3 e_r = foot / r;
+        if (count == 1) {
+          add_image(centre + moved * e_r - d * n_w);
+          continue;
+        }
+        const Vec3 e_t = n_w.cross(e_r);
+        for (int i = 0; i < count; ++i) {
+          const double beta = angle * ((i + 0.5) / count - 0.5);
+          add_image(centre + moved * (std::cos(beta) * e_r + std::sin(beta) * e_t) - d * n_w);
         }
       }
     });

@@ -152,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(Angles, CapOnWall,
 // gap reads as a neck at the wall and the curvature there falls. (Point for point to 1e-4,
 // not to round-off: the image of a particle within half a spacing of a contact line's
 // centre of curvature lies on a ring whose direction from the centre is set by round-off
-// (wall_images.cpp); measured 5.1e-5.)
+// (wall_images.cpp); measured 5.7e-6.)
 TEST(WallImages, ALiftedLayerIsReflectedAcrossItsOwnPlane) {
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
   const double h = 1.0 / 11, theta = 60 * kPi / 180;
