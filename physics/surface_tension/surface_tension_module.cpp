@@ -144,10 +144,14 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
   }
   const double gamma = sim.material().surface_tension;
   auto& p_fs = ps.scalar(fields_.surface_pressure);
+  // The contact lines' particle-scale term (wall_adhesion_module.hpp; 0 unless the case asks for it).
+  std::vector<double> contact_line(owner.size(), 0.0);
+  if (adhesion_)
+    contact_line = adhesion_->contact_line_curvature(ps, points.position, points.outward_hint, owner, c.mean_curvature);
   double sum = 0;
   for (std::size_t i = 0; i < owner.size(); ++i) {
-    kappa[owner[i]] = c.mean_curvature[i];
-    p_fs[owner[i]] += gamma * c.mean_curvature[i];
+    kappa[owner[i]] = c.mean_curvature[i] + contact_line[i];
+    p_fs[owner[i]] += gamma * kappa[owner[i]];
     sum += c.mean_curvature[i];
   }
   surface_points_ = sim.comm().sum(static_cast<long long>(owner.size()));

@@ -1,9 +1,15 @@
 #include "physics/wall_adhesion/wall_adhesion_module.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "framework/core/constants.hpp"
+#include "framework/modules/metrics.hpp"
+#include "framework/particles/particle_set.hpp"
 #include "framework/core/error.hpp"
 #include "framework/params/declare.hpp"
 #include "framework/run/simulation.hpp"
+#include "geometry/surface/contact_line_angle.hpp"
 #include "physics/walls/walls_module.hpp"
 
 namespace ispg {
@@ -27,6 +33,10 @@ Teuchos::ParameterList WallAdhesionModule::valid_parameters() {
   add_real(v, "first_layer_lift", 0.0, "",
            "Raise the plane the images are reflected across by this fraction of the first particle layer's mean "
            "lift off the wall (wall_images.hpp); 0: the wall's own plane", 0.0, 1.0);
+  // Default 0 (off): benchmarks/results/cap-11-per-edge-contact-line-pressure-*.txt.
+  add_real(v, "contact_line_pressure", 0.0, "",
+           "beta: add beta (cos theta_d - cos theta_s) / h to the curvature of each contact-line particle, theta_d "
+           "the angle its particles make with the wall (contact_line_angle.hpp); 0: off", 0.0, 10.0);
   return v;
 }
 
@@ -34,7 +44,8 @@ WallAdhesionModule::WallAdhesionModule(const Teuchos::ParameterList& p, Simulati
     : shear_(p.get<bool>("shear")),
       continuation_(p.get<std::string>("continuation") == "sphere" ? ContactLineContinuation::sphere
                                                                     : ContactLineContinuation::tangent),
-      first_layer_lift_(p.get<double>("first_layer_lift")) {}
+      first_layer_lift_(p.get<double>("first_layer_lift")),
+      contact_line_pressure_(p.get<double>("contact_line_pressure")) {}
 
 void WallAdhesionModule::initialise(Simulation& sim) {
   walls_ = dynamic_cast<const WallsModule*>(sim.find_module("walls"));
@@ -55,6 +66,50 @@ std::vector<WettingWall> WallAdhesionModule::wetting_walls() const {
         {&set.wall(w), shear_ ? set.properties(w).contact_angle_deg * kPi / 180.0 : 0.5 * kPi, continuation_,
          first_layer_lift_});
   return out;
+}
+
+std::vector<double> WallAdhesionModule::contact_line_curvature(const ParticleSet& ps, const std::vector<Vec3>& position,
+                                                               const std::vector<Vec3>& outward,
+                                                               const std::vector<int>& owner,
+                                                               const std::vector<double>& kappa) const {
+  std::vector<double> added(owner.size(), 0.0);
+  if (walls_ == nullptr) return added;
+  const WallSet& set = walls_->walls();
+  const auto& wall_normal = ps.vector(walls_->wall_normal_field());
+  const auto& wall_index = ps.integer(walls_->wall_index_field());
+  std::vector<ContactLinePoint> line;
+  std::vector<std::size_t> line_owner;
+  double h = 0;
+  for (std::size_t i = 0; i < owner.size(); ++i) {
+    const int p = owner[i];
+    if (!(ps.flags()[p] & kWallContact)) continue;
+    const auto w = static_cast<std::size_t>(wall_index[p]);
+    line.push_back({static_cast<int>(i), wall_normal[p], set.wall(w).signed_distance(ps.position()[p]), kappa[i]});
+    line_owner.push_back(i);
+    h = std::max(h, ps.spacing()[p]);
+  }
+  ContactLineAngleSettings settings;
+  settings.spacing = h;
+  const std::vector<double> theta = contact_line_angles(position, outward, line, settings);
+  double sum = 0;
+  long count = 0;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    if (!std::isfinite(theta[k])) continue;
+    const int p = owner[line_owner[k]];
+    const double theta_s = set.properties(static_cast<std::size_t>(wall_index[p])).contact_angle_deg * kPi / 180.0;
+    added[line_owner[k]] = contact_line_pressure_ * (std::cos(theta[k]) - std::cos(theta_s)) / ps.spacing()[p];
+    sum += theta[k] * 180.0 / kPi;
+    ++count;
+  }
+  mean_contact_line_angle_ = count > 0 ? sum / count : 0.0;
+  contact_line_particles_ = count;
+  return added;
+}
+
+void WallAdhesionModule::add_metrics(const Simulation&, Metrics& m) const {
+  m.set("contact_line_angle", mean_contact_line_angle_, "degree",
+        "mean angle the particles make with the wetting walls at the contact-line particles (contact_line_angle.hpp)");
+  m.set("contact_line_particles", double(contact_line_particles_), "", "contact-line particles read");
 }
 
 }  // namespace ispg

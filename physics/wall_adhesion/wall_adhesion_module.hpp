@@ -13,6 +13,17 @@
 // that meets it at a smaller angle retracts, until the shape is the equilibrium one. The
 // module has no stage of its own: surface_tension asks it for the wetting walls each step.
 //
+// With contact_line_pressure > 0 the module also acts at the particle scale, where the
+// smoothed curvature does not reach: at each contact-line particle (a free-surface particle
+// on a wetting wall) it reads the angle the particles make with the wall
+// (geometry/surface/contact_line_angle.hpp) and adds to the curvature there
+//   dkappa = beta (cos theta_d - cos theta_s) / h,
+// the unbalanced Young force gamma (cos theta_s - cos theta_d) per unit length of contact
+// line taken up by a particle's cross-section h^2 over its length h along the line (beta = 1):
+// a contact line steeper than theta_s gets a lower pressure and advances, a flatter one
+// recedes. At theta_d = theta_s it adds nothing, so it does not move the equilibrium the
+// images impose.
+//
 // Without this module a wall is gas to the colour function: the level set rounds off along
 // the wetted wall and lifts the liquid from it (measured: an 11-per-edge cube on a
 // free-slip pad blew up at t = 1.01 in the units of tests/verification/cube_to_sphere.yaml).
@@ -25,6 +36,7 @@
 
 namespace ispg {
 
+class ParticleSet;
 class WallsModule;
 
 class WallAdhesionModule : public Module {
@@ -40,10 +52,22 @@ class WallAdhesionModule : public Module {
   /// `shear` is off (the plain mirror, kept to measure what the shear does).
   std::vector<WettingWall> wetting_walls() const;
 
+  /// The header's dkappa at each of the first `owner.size()` surface points (owned particles
+  /// owner[i]); 0 where a point is not at a contact line, and everywhere with
+  /// contact_line_pressure 0 (the angle is still read, for the metric contact_line_angle). `position` and `outward` are every
+  /// free-surface point (own, then ghost), `kappa` the smoothed curvature of the own ones.
+  std::vector<double> contact_line_curvature(const ParticleSet& particles, const std::vector<Vec3>& position,
+                                             const std::vector<Vec3>& outward, const std::vector<int>& owner,
+                                             const std::vector<double>& kappa) const;
+  void add_metrics(const Simulation& sim, Metrics& metrics) const override;
+
  private:
   bool shear_;
   ContactLineContinuation continuation_;
   double first_layer_lift_;
+  double contact_line_pressure_;
+  mutable double mean_contact_line_angle_ = 0;  ///< degrees, over the last step's contact-line particles
+  mutable long contact_line_particles_ = 0;
   const WallsModule* walls_ = nullptr;
 };
 

@@ -12,54 +12,10 @@
 #include "framework/core/error.hpp"
 #include "geometry/surface/colour_curvature.hpp"
 #include "geometry/walls/plane_wall.hpp"
+#include "tests/support/lattice_cap.hpp"
 
 namespace ispg {
 namespace {
-
-struct Cap {
-  double radius = 0;  ///< of the sphere
-  SurfacePoints points;
-  std::vector<double> height;  ///< of each evaluated point above the wall
-};
-
-// The cap of volume 1 (the tutorial's cube) on the plane z = 0 at contact angle theta, of a
-// sphere of radius R centred at z = -R cos theta, as the nodes of a lattice of spacing h whose layers sit h/2 off the
-// wall (cell placement); the surface points are the nodes with a lattice neighbour outside
-// the sphere (the one below the wall does not count: that is the wall).
-Cap lattice_cap(double theta, double h) {
-  const double c = std::cos(theta);
-  const double R = std::cbrt(3 / (kPi * (2 - 3 * c + c * c * c)));
-  const Vec3 centre(0, 0, -R * c);
-  const auto inside = [&](const Vec3& x) { return x.z() > 0 && (x - centre).norm() < R; };
-  Cap cap;
-  cap.radius = R;
-  std::vector<Vec3> surface, hint;
-  const int n = static_cast<int>(std::ceil(R / h)) + 1;
-  for (int i = -n; i <= n; ++i)
-    for (int j = -n; j <= n; ++j)
-      for (int k = 0; k <= 2 * n; ++k) {
-        const Vec3 x(i * h, j * h, (k + 0.5) * h);
-        if (!inside(x)) continue;
-        cap.points.volume_position.push_back(x);
-        cap.points.volume.push_back(h * h * h);
-        bool outer = false;
-        for (int axis = 0; axis < 3; ++axis)
-          for (int s = -1; s <= 1; s += 2) {
-            Vec3 y = x;
-            y[axis] += s * h;
-            if (!inside(y) && y.z() > 0) outer = true;
-          }
-        if (outer) {
-          surface.push_back(x);
-          hint.push_back((x - centre).normalized());
-        }
-      }
-  cap.points.position = surface;
-  cap.points.outward_hint = hint;
-  cap.points.num_evaluated = static_cast<int>(surface.size());
-  for (const Vec3& x : surface) cap.height.push_back(x.z());
-  return cap;
-}
 
 struct Errors {
   double near_wall = 0;  ///< mean |kappa / 2 - 1| over the points within 3 h of the wall
@@ -67,7 +23,7 @@ struct Errors {
   double near_bias = 0, far_bias = 0;  ///< mean kappa / 2 - 1
 };
 
-Errors curvature_errors(const Cap& cap, const SurfaceCurvature& c, double h) {
+Errors curvature_errors(const LatticeCap& cap, const SurfaceCurvature& c, double h) {
   const double exact = 2 / cap.radius;
   Errors e;
   int near = 0, far = 0;
@@ -114,7 +70,7 @@ TEST_P(CapOnWall, ImagesAtTheContactAngleKeepTheSphereDownToTheWall) {
   // the cap was 2.1%, 1.9%, 2.0%, 1.7% at 60-150 degrees, 1.9% at 90 degrees where the
   // images are exact mirror images, against 0.4%, 0.7%, 1.2%, 2.0% at the same length.)
   const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 5.0 / 11});
-  Cap cap = lattice_cap(theta, h);
+  LatticeCap cap = lattice_cap(theta, h);
   const Errors without = curvature_errors(cap, colour.estimate(cap.points), h);
   cap.points.wetting_walls = {{&pad, theta, ContactLineContinuation::tangent}};
   const Errors with = curvature_errors(cap, colour.estimate(cap.points), h);
@@ -157,10 +113,10 @@ TEST(WallImages, ALiftedLayerIsReflectedAcrossItsOwnPlane) {
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
   const double h = 1.0 / 11, theta = 60 * kPi / 180;
   const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 0.0});
-  Cap on_wall = lattice_cap(theta, h);
+  LatticeCap on_wall = lattice_cap(theta, h);
   on_wall.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere}};
   const SurfaceCurvature reference = colour.estimate(on_wall.points);
-  Cap lifted = on_wall;
+  LatticeCap lifted = on_wall;
   for (Vec3& x : lifted.points.volume_position) x.z() += 0.1 * h;
   for (Vec3& x : lifted.points.position) x.z() += 0.1 * h;
   lifted.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere, 1.0}};
