@@ -33,7 +33,8 @@ Teuchos::ParameterList WallAdhesionModule::valid_parameters() {
   add_real(v, "first_layer_lift", 0.0, "",
            "Raise the plane the images are reflected across by this fraction of the first particle layer's mean "
            "lift off the wall (wall_images.hpp); 0: the wall's own plane", 0.0, 1.0);
-  // Default 0 (off): benchmarks/results/cap-11-per-edge-contact-line-pressure-*.txt.
+  // Default 0 (off): benchmarks/results/cap-11-per-edge-contact-line-pressure-8de745e.txt (bursts on a
+  // receding contact line; the header has the figures).
   add_real(v, "contact_line_pressure", 0.0, "",
            "beta: add beta (cos theta_d - cos theta_s) / h to the curvature of each contact-line particle, theta_d "
            "the angle its particles make with the wall (contact_line_angle.hpp); 0: off", 0.0, 10.0);

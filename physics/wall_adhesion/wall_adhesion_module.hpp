@@ -22,7 +22,12 @@
 // line taken up by a particle's cross-section h^2 over its length h along the line (beta = 1):
 // a contact line steeper than theta_s gets a lower pressure and advances, a flatter one
 // recedes. At theta_d = theta_s it adds nothing, so it does not move the equilibrium the
-// images impose.
+// images impose. Measured on tutorial 01 (11 per edge, 8 ms; benchmarks/results/
+// cap-11-per-edge-contact-line-pressure-8de745e.txt): at 60 degrees beta 1 takes the
+// particles' angle from 69.55 to 60.34 degrees with the shape's at 59.90, but height and
+// width go from +0.67%, +0.67% to +1.44%, +1.64%; at 90 degrees beta 0.3 ends at 92.21
+// (93.33 without), beta 1 burst at 2.47 ms; at 120 and 150 degrees, where the cube's base
+// dewets, beta 1 and 0.3 burst within 0.3 ms. Hence off by default.
 //
 // Without this module a wall is gas to the colour function: the level set rounds off along
 // the wetted wall and lifts the liquid from it (measured: an 11-per-edge cube on a
