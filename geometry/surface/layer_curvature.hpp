@@ -21,8 +21,17 @@
 // volume and 29% without the term), then the deformation grew again and the run stopped at
 // t = 1.98; at 0.2 it stopped at 1.14. On the 10-per-diameter static drop (weak_stress) it
 // raised the spurious currents from Ca 1.1e-4 to 0.21; with the strong viscous form the drop
-// blew up within 21 steps. Not yet usable: an explicit term this stiff needs its own step
+// blew up within 21 steps. At 0.1 and more an explicit term this stiff needs its own step
 // limit or an implicit treatment.
+// At 0.02 it holds what the smoothed curvature cannot: on tutorial 01 (11 per edge, 8 ms)
+// without it a cluster of nine particles at the apex of the 120-degree cap rose steadily,
+// from 0.17 spacings under the sphere fitted to the surface particles at 2 ms to 0.39 over it
+// at 8 ms (the height error from -0.16% to +1.75% at a steady width), and the particles at
+// the contact line stood 9.5 degrees steeper than the cap at 60 degrees (a foot). Continued
+// from that 8 ms state with 0.02 the 120-degree height fell to +0.48% by 11 ms; from the start,
+// with the walls' layer_settling 0.1 (walls_module.hpp: first layer), the caps end at h +0.56%,
+// w +0.36%, 60.10 degrees and -0.26%, +0.66%, 119.39 (benchmarks/results/
+// cap-11-per-edge-layer-curvature-and-settling-*.txt). At 150 degrees the same run burst.
 #include <vector>
 
 #include "framework/core/types.hpp"

@@ -50,7 +50,8 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
   add_choice(v, "diffusion_correction_form", "unsharp", {"unsharp", "low_pass"},
              "colour, with diffusion_correction: the surface Laplacian from one more average (unsharp) or from the "
              "difference of the second and the first average (low_pass: does not amplify the particle scale)");
-  // Default 0: measured harmful so far (layer_curvature.hpp lists the runs).
+  // Default 0: 0.1 and more were unstable on the relaxing cube and the static drop; tutorial 01
+  // sets 0.02, which holds the caps' sub-support shape (layer_curvature.hpp lists the runs).
   add_real(v, "layer_curvature", 0.0, "",
            "colour: add this fraction of the curvature of the layer of free-surface particles relative to the "
            "level set (geometry/surface/layer_curvature.hpp, over 2.1 spacings), the particle-scale part the "

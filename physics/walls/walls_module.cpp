@@ -26,6 +26,12 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
            0.0, 2.0);
   add_real(v, "min_distance", 0.0, "spacing",
            "After each move, particles are put back at least this many spacings from every wall", 0.0, 0.5);
+  add_real(v, "layer_settling", 0.0, "",
+           "After each move, a wall particle farther from its wall than layer_distance is moved this fraction of "
+           "the excess towards it (walls_module.hpp: first layer); 0 = off", 0.0, 1.0);
+  add_real(v, "layer_distance", 0.5, "spacing",
+           "Where layer_settling puts the first layer: 0.5 for cell-centred particles, whose volumes then reach "
+           "the wall", 0.0, 1.0);
   return v;
 }
 
@@ -33,7 +39,9 @@ WallsModule::WallsModule(const Teuchos::ParameterList& p, Simulation& sim)
     : walls_(make_wall_set(p.sublist("surfaces"))),
       contact_distance_(p.get<double>("contact_distance")),
       contact_entry_distance_(p.get<double>("contact_entry_distance")),
-      min_distance_(p.get<double>("min_distance")) {
+      min_distance_(p.get<double>("min_distance")),
+      layer_settling_(p.get<double>("layer_settling")),
+      layer_distance_(p.get<double>("layer_distance")) {
   if (walls_.empty())
     throw InputError("module walls: no wall given; add a section under modules.walls.surfaces");
   auto& ps = sim.particles();
@@ -73,6 +81,19 @@ void WallsModule::classify(ParticleSet& ps) const {
 }
 
 int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& velocities) const {
+  if (layer_settling_ > 0) {
+    // The first layer (header): a wall particle above layer_distance is moved part of the
+    // way down along its wall's normal. The flags are those of the classification before
+    // this move.
+    const auto& flags = ps.flags();
+    for (int p = 0; p < ps.num_owned(); ++p) {
+      if (!(flags[p] & kWallContact)) continue;
+      Vec3& x = ps.position()[p];
+      const NearestWall near = walls_.nearest(x);
+      const double excess = near.signed_distance - layer_distance_ * ps.spacing()[p];
+      if (excess > 0) x -= layer_settling_ * excess * walls_.wall(near.index).normal(x);
+    }
+  }
   int moved = 0;
   for (int p = 0; p < ps.num_owned(); ++p) {
     Vec3& x = ps.position()[p];

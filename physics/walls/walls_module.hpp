@@ -22,6 +22,22 @@
 // After the first classification a particle that is not a wall particle becomes one only
 // nearer than contact_entry_distance (0.6): hysteresis, so that a particle hanging at the
 // threshold does not flip between rows (walls_module.cpp says what that did).
+//
+// First layer (layer_settling, off by default; tutorial 01 sets 0.1). A wall particle loses
+// any velocity towards its wall (velocity_update.cpp), so it stays at the distance it
+// entered the wall layer at: a particle that comes down from the second layer to fill a gap
+// of the first stops at about contact_entry_distance. In tutorial 01's caps the first
+// layer's mean distance grew from the lattice's 0.5 to 0.57-0.60 spacings (0.58 at 60
+// degrees, 288 wall particles, max 0.70), the drop stood that much higher on the pad, and
+// the colour saw a gap between the liquid and its images behind the pad
+// (geometry/surface/wall_images.hpp: first-layer lift). layer_settling moves each wall
+// particle farther than layer_distance that fraction of the excess towards its wall after
+// each move. Measured on tutorial 01 (11 per edge, 8 ms, with the surface tension's
+// layer_curvature 0.02; benchmarks/results/cap-11-per-edge-layer-curvature-and-settling-*.txt):
+// 60 degrees h +0.56%, w +0.36%, 60.10 degrees with 0.1, against -0.84%, +2.29%, 58.47 (at
+// 7.2 ms) without; 120 degrees -0.26%, +0.66%, 119.39 with, +0.51%, +0.40%, 120.30 without.
+// Without the layer curvature it did not hold the angle (60 degrees without curvature
+// averaging: 58.54 at 5.7 ms).
 #include <Teuchos_ParameterList.hpp>
 
 #include <limits>
@@ -96,6 +112,7 @@ class WallsModule : public Module {
   double contact_entry_distance_;
   mutable bool classified_ = false;  ///< false until the first classify(): no previous flags to keep
   double min_distance_;
+  double layer_settling_, layer_distance_;
   VectorFieldId wall_normal_;
   IntegerFieldId wall_index_;
   mutable long last_pushed_ = 0;
