@@ -66,7 +66,8 @@ class WallsModule : public Module {
   /// Moves owned particles that are closer than min_distance to a wall (or behind it) back
   /// to min_distance along the wall normal, and removes the velocity component into that
   /// wall from `velocities` (each vector field given, owned entries). Returns the number
-  /// of particles moved on this rank.
+  /// of particles moved on this rank. With layer_settling > 0 the wall particles (flags of
+  /// the last classify) first settle towards layer_distance (header: first layer).
   int keep_out(ParticleSet& particles, const std::vector<VectorFieldId>& velocities) const;
 
   /// What is left of an outward surface normal n at x once the parts pointing into the
