@@ -8,7 +8,7 @@
 # the drop spreads without oscillating and is near rest after a few capillary times
 # sqrt(rho L^3 / gamma) = 1.338 ms (molten solder itself, about 2e-6 kg/(mm ms), would ring
 # for hundreds of milliseconds). The run covers 6 capillary times (8 ms), not the paper's
-# 100 ms: over the last 1.4 ms the height changes by 0.17% (60 degrees) and 0.09% (120).
+# 100 ms: over the last 1.4 ms the height changes by +0.19% (60 degrees) and -0.10% (120).
 #
 # The pad is a free-slip plane with a static contact angle (the paper's SBC 0 and SCA);
 # wall_adhesion imposes it (Eq. 13) through the surface curvature; cap_shape_reference
