@@ -30,7 +30,7 @@
 // the contact line stood 9.5 degrees steeper than the cap at 60 degrees (a foot). Continued
 // from that 8 ms state with 0.02 the 120-degree height fell to +0.48% by 11 ms; from the start,
 // with the walls' layer_settling 0.1 (walls_module.hpp: first layer), the caps end at h +0.56%,
-// w +0.36%, 60.10 degrees and -0.26%, +0.66%, 119.39 (benchmarks/results/
+// w +0.36%, 60.10 degrees and -0.26%, +0.66%, 119.38 (benchmarks/results/
 // cap-11-per-edge-layer-curvature-and-settling-*.txt). At 150 degrees the same run burst.
 #include <vector>
 

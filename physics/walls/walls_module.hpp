@@ -35,7 +35,7 @@
 // each move. Measured on tutorial 01 (11 per edge, 8 ms, with the surface tension's
 // layer_curvature 0.02; benchmarks/results/cap-11-per-edge-layer-curvature-and-settling-*.txt):
 // 60 degrees h +0.56%, w +0.36%, 60.10 degrees with 0.1, against -0.84%, +2.29%, 58.47 (at
-// 7.2 ms) without; 120 degrees -0.26%, +0.66%, 119.39 with, +0.51%, +0.40%, 120.30 without.
+// 7.2 ms) without; 120 degrees -0.26%, +0.66%, 119.38 with, +0.51%, +0.40%, 120.30 without.
 // Without the layer curvature it did not hold the angle (60 degrees without curvature
 // averaging: 58.54 at 5.7 ms).
 #include <Teuchos_ParameterList.hpp>
