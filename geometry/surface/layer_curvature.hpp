@@ -31,7 +31,10 @@
 // from that 8 ms state with 0.02 the 120-degree height fell to +0.48% by 11 ms; from the start,
 // with the walls' layer_settling 0.1 (walls_module.hpp: first layer), the caps end at h +0.56%,
 // w +0.36%, 60.10 degrees and -0.26%, +0.66%, 119.38 (benchmarks/results/
-// cap-11-per-edge-layer-curvature-and-settling-*.txt). At 150 degrees the same run burst.
+// cap-11-per-edge-layer-curvature-and-settling-f3526f3.txt). At 150 degrees the term without
+// the settling burst at 2.72 ms; with it the run reaches 8 ms (134.53 degrees). The kinetic
+// energy no longer decays below about 2e-3 of its peak, and after 9 ms it grows slowly (to
+// 7.8e-3 at 14 ms at 120 degrees; 4.0e-2 at 16 per edge).
 #include <vector>
 
 #include "framework/core/types.hpp"

@@ -2,6 +2,7 @@
 // A Simulation of a case file of the source tree, its parameters validated and filled with
 // defaults as `ispg run` does, for tests that drive a module's pieces directly.
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "framework/params/case_file.hpp"
@@ -9,6 +10,7 @@
 #include "framework/run/case_schema.hpp"
 #include "framework/run/simulation.hpp"
 #include "physics/registry.hpp"
+#include "physics/walls/walls_module.hpp"
 
 namespace ispg {
 
@@ -18,6 +20,15 @@ inline std::unique_ptr<Simulation> simulation_of_case(const std::string& case_fi
   auto input = params::read_case_file(path);
   params::validate_and_fill(input, case_valid_parameters(module_registry()), {path, ISPG_SOURCE_DIR});
   return std::make_unique<Simulation>(input, comm, module_registry());
+}
+
+/// The case's module "walls" with the particles classified (wall flags, normals), or an
+/// exception when the case has none.
+inline const WallsModule& classified_walls(Simulation& sim) {
+  const auto* walls = dynamic_cast<const WallsModule*>(sim.find_module("walls"));
+  if (walls == nullptr) throw std::runtime_error("the case has no module walls");
+  walls->classify(sim.particles());
+  return *walls;
 }
 
 }  // namespace ispg

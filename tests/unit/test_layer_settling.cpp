@@ -18,9 +18,7 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
   const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm);
   Simulation& sim = *simulation;
   auto& ps = sim.particles();
-  const auto* walls = dynamic_cast<const WallsModule*>(sim.find_module("walls"));
-  ASSERT_NE(walls, nullptr);
-  walls->classify(ps);
+  const WallsModule& walls = classified_walls(sim);
   const int n = ps.num_owned();
   const double h = ps.spacing()[0];
   // Lift one first-layer particle to 0.7 h (still a wall particle: contact_distance 0.75).
@@ -36,7 +34,7 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
   ASSERT_GE(interior, 0);
   ps.position()[lifted].z() = 0.7 * h;
   const std::vector<Vec3> before(ps.position().begin(), ps.position().begin() + n);
-  walls->keep_out(ps, {});
+  walls.keep_out(ps, {});
   const double settled = 0.7 * h - 0.1 * (0.7 - 0.5) * h;
   EXPECT_NEAR(ps.position()[lifted].z(), settled, 1e-12 * h);
   EXPECT_DOUBLE_EQ(ps.position()[lifted].x(), before[lifted].x());

@@ -26,9 +26,7 @@ void check_linear_fields(bool quadratic) {
   const auto simulation = simulation_of_case(kCase, comm);
   Simulation& sim = *simulation;
   auto& ps = sim.particles();
-  const auto* walls = dynamic_cast<const WallsModule*>(sim.find_module("walls"));
-  ASSERT_NE(walls, nullptr);
-  walls->classify(ps);
+  const WallsModule& walls = classified_walls(sim);
   const int n = ps.num_owned();
   std::vector<char> interior(n), rows(n);
   for (int p = 0; p < n; ++p) {
@@ -38,7 +36,7 @@ void check_linear_fields(bool quadratic) {
   LaplacianTable table(quadratic);
   const ShapeFunctionTable& lap = table.build(sim, interior);
   MirroredWallRows mirrored;
-  mirrored.build(sim, lap, rows, *walls);
+  mirrored.build(sim, lap, rows, walls);
 
   // phi = c . x + 3 with (rho / dt) v* = c everywhere: grad phi = (rho / dt) v* on every wall.
   const Vec3 c(0.7, -0.4, 1.3);

@@ -49,9 +49,10 @@ modules:
     surfaces:
       pad: {type: plane, point: [0, 0, 0], normal: [0, 0, 1], boundary: free_slip, contact_angle: 60}
     # A wall particle loses any velocity towards the pad, so one that comes down into the
-    # first layer stays where it entered it (0.6 spacings): the layer floated at 0.58 h and
-    # the 60-degree drop spread to 58.5 degrees. This moves the first layer 10% of its excess
-    # over h/2 towards the pad per step (walls_module.hpp: first layer).
+    # first layer stays where it entered it (0.6 spacings): the layer floated at 0.58 h and,
+    # with the layer curvature below, the 60-degree drop spread to 58.4 degrees. This moves
+    # the first layer 10% of its excess over h/2 towards the pad per step (walls_module.hpp:
+    # first layer).
     layer_settling: 0.1
   incompressible:
     viscous_form: weak_stress
@@ -76,8 +77,9 @@ modules:
     averaging_radius: 5
     # The curvature above is smoothed over eight spacings and does not see a particle-scale
     # bump: without this term nine particles at the apex of the 120-degree cap rose 0.4
-    # spacings out of the sphere by 8 ms (height +1.75%), and the contact line kept a foot
-    # 9.5 degrees steep at 60 degrees (README: Wall adhesion, the particle scale).
+    # spacings out of the sphere by 8 ms (height +1.75%), and at 60 degrees the particles at
+    # the contact line stood 9.5 degrees steeper than the cap (README: Wall adhesion, the
+    # particle scale).
     layer_curvature: 0.02
   wall_adhesion:
     continuation: sphere   # the liquid behind the pad continues the cap's sphere (wall_images.hpp)
