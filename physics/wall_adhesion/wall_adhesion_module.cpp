@@ -79,14 +79,12 @@ std::vector<double> WallAdhesionModule::contact_line_curvature(const ParticleSet
   const auto& wall_normal = ps.vector(walls_->wall_normal_field());
   const auto& wall_index = ps.integer(walls_->wall_index_field());
   std::vector<ContactLinePoint> line;
-  std::vector<std::size_t> line_owner;
   double h = 0;
   for (std::size_t i = 0; i < owner.size(); ++i) {
     const int p = owner[i];
     if (!(ps.flags()[p] & kWallContact)) continue;
     const auto w = static_cast<std::size_t>(wall_index[p]);
     line.push_back({static_cast<int>(i), wall_normal[p], set.wall(w).signed_distance(ps.position()[p]), kappa[i]});
-    line_owner.push_back(i);
     h = std::max(h, ps.spacing()[p]);
   }
   ContactLineAngleSettings settings;
@@ -96,9 +94,10 @@ std::vector<double> WallAdhesionModule::contact_line_curvature(const ParticleSet
   long count = 0;
   for (std::size_t k = 0; k < line.size(); ++k) {
     if (!std::isfinite(theta[k])) continue;
-    const int p = owner[line_owner[k]];
+    const auto i = static_cast<std::size_t>(line[k].point);  // the surface point, owned particle owner[i]
+    const int p = owner[i];
     const double theta_s = set.properties(static_cast<std::size_t>(wall_index[p])).contact_angle_deg * kPi / 180.0;
-    added[line_owner[k]] = contact_line_pressure_ * (std::cos(theta[k]) - std::cos(theta_s)) / ps.spacing()[p];
+    added[i] = contact_line_pressure_ * (std::cos(theta[k]) - std::cos(theta_s)) / ps.spacing()[p];
     sum += theta[k] * 180.0 / kPi;
     ++count;
   }
