@@ -16,6 +16,7 @@ class PlaneWall final : public Wall {
   /// that coordinate).
   BoundingBox bounding_box() const override;
   Mat3 invariant_translations() const override { return Mat3::Identity() - normal_ * normal_.transpose(); }
+  Mat3 invariant_rotation_axes() const override { return normal_ * normal_.transpose(); }
 
   const Vec3& point() const { return point_; }
   const Vec3& unit_normal() const { return normal_; }

@@ -63,6 +63,10 @@ class Wall {
   /// same (I - n n^T for a plane; zero for a bounded wall, the default). Along them a wall
   /// with free slip exerts no force on the fluid.
   virtual Mat3 invariant_translations() const { return Mat3::Zero(); }
+  /// The projector onto the directions a of the axes such that a rotation about any line
+  /// along a leaves the wall the same (n n^T for a plane; zero by default). About such an
+  /// axis a wall with free slip exerts no torque on the fluid: its forces are along n.
+  virtual Mat3 invariant_rotation_axes() const { return Mat3::Zero(); }
 
   double signed_distance(const Vec3& x) const { return query(x).signed_distance; }
   Vec3 closest_point(const Vec3& x) const { return query(x).closest_point; }

@@ -75,12 +75,12 @@ Vec3 WallSet::project_out(const Vec3& x, double min_distance) const {
   throw Error(s.str());
 }
 
-Mat3 WallSet::free_slip_translations() const {
+Mat3 WallSet::free_slip_subspace(Mat3 (Wall::*invariant)() const) const {
   // The intersection of the walls' invariant subspaces: the null space of sum (I - P_w).
   Mat3 constrained = Mat3::Zero();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     if (properties_[w].boundary != WallBoundaryCondition::free_slip) return Mat3::Zero();
-    constrained += Mat3::Identity() - walls_[w]->invariant_translations();
+    constrained += Mat3::Identity() - (walls_[w].get()->*invariant)();
   }
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(constrained);
   Mat3 free = Mat3::Zero();
@@ -88,6 +88,10 @@ Mat3 WallSet::free_slip_translations() const {
     if (eigen.eigenvalues()[i] < 1e-9) free += eigen.eigenvectors().col(i) * eigen.eigenvectors().col(i).transpose();
   return free;
 }
+
+Mat3 WallSet::free_slip_translations() const { return free_slip_subspace(&Wall::invariant_translations); }
+
+Mat3 WallSet::free_slip_rotation_axes() const { return free_slip_subspace(&Wall::invariant_rotation_axes); }
 
 void WallSet::append_mirror_images(std::vector<Vec3>& points, std::size_t count, double reach,
                                    double closest) const {

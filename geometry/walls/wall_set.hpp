@@ -56,6 +56,11 @@ class WallSet {
   /// free slip; zero otherwise (and the identity for an empty set). The fluid's total
   /// momentum along them is conserved.
   Mat3 free_slip_translations() const;
+  /// The same for rotations: the projector onto the axis directions about which every wall
+  /// is invariant (Wall::invariant_rotation_axes) when every wall has free slip (the normal
+  /// of parallel planes), zero otherwise, the identity for an empty set. The fluid's angular
+  /// momentum about such an axis through any point is conserved.
+  Mat3 free_slip_rotation_axes() const;
 
   /// Appends to `points` the mirror image of each of its first `count` points across every
   /// wall face nearer than `reach` to it (Wall::near_planes) and not nearer than `closest`.
@@ -70,6 +75,9 @@ class WallSet {
   void set_max_passes(int passes);
 
  private:
+  /// The intersection of the walls' subspaces `invariant` (free_slip_translations says how).
+  Mat3 free_slip_subspace(Mat3 (Wall::*invariant)() const) const;
+
   std::vector<std::unique_ptr<const Wall>> walls_;
   std::vector<WallProperties> properties_;
   int max_passes_ = 64;

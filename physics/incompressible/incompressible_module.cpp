@@ -11,6 +11,7 @@
 #include "framework/shape/apply_shape_functions.hpp"
 #include "geometry/cells/voronoi_cell_volumes.hpp"
 #include "physics/incompressible/relative_density.hpp"
+#include "physics/incompressible/spin_removal.hpp"
 #include "physics/incompressible/velocity_update.hpp"
 #include "physics/walls/walls_module.hpp"
 
@@ -83,6 +84,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
               "Remove the residual net force that the DNI sums of the pressure gradients (Eq. 20, 28) leave, "
               "so a free body keeps its linear momentum to round-off; with walls only along the directions "
               "in which no wall acts (free-slip planes: along them; walls_module.hpp: free_translations)");
+  add_boolean(v, "conserve_angular_momentum", false,
+              "After each move, remove the rigid rotation that the step added about the axes no wall exerts a "
+              "torque about (all three for a free body, the normal of free-slip planes; spin_removal.hpp): the "
+              "DNI sums leave a net torque that spins a drop on a pad up");
   add_choice(v, "pressure_prediction", "previous", {"previous", "zero"},
              "p* of Eq. 5: previous = p^n (r = 1, the paper's incremental scheme), zero = 0 (r = 0, "
              "non-incremental: the pressure is solved afresh every step)");
@@ -223,6 +228,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       filled_threshold_(p.sublist("free_surface").get<double>("filled_threshold")),
       fields_(FlowFields::add_to(sim.particles())),
       remove_net_force_(p.get<bool>("remove_net_pressure_force")),
+      conserve_spin_(p.get<bool>("conserve_angular_momentum")),
       laplacian_table_(laplacian_ == LaplacianForm::quadratic_hessian),
       prediction_(p.get<std::string>("prediction_solver"), p.get<std::string>("projection_solver"),
                   p.get<std::string>("pressure_prediction") == "previous", p.get<std::string>("viscous_form") == "weak",
@@ -319,6 +325,7 @@ void IncompressibleModule::initialise(Simulation& sim) {
   // A free body keeps its momentum; with walls, only along the directions no wall acts in.
   if (remove_net_force_) net_force_directions_ = walls_ ? walls_->free_translations() : Mat3(Mat3::Identity());
   prediction_.set_net_force_directions(net_force_directions_);
+  if (conserve_spin_) spin_axes_ = walls_ ? walls_->free_rotation_axes() : Mat3(Mat3::Identity());
   if (sim.material().density <= 0) throw InputError("module incompressible needs material.density > 0");
   if (volume_constraint_ && walls_)
     throw InputError("modules.incompressible.volume_constraint: surface_mesh is for a free body; with walls the "
@@ -521,6 +528,11 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
   const int n = ps.num_owned();
   switch (stage) {
     case Stage::BeginStep: {
+      if (conserve_spin_ && !have_initial_spin_) {
+        // The angular momentum the run starts with (on a restart, the conserved one it had).
+        initial_angular_momentum_ = angular_momentum(sim);
+        have_initial_spin_ = true;
+      }
       classify(sim);
       auto& a = ps.vector(fields_.body_acceleration);
       std::fill(a.begin(), a.end(), Vec3::Zero());
@@ -616,6 +628,7 @@ void IncompressibleModule::run(Stage stage, Simulation& sim) {
         };
       max_speed_ = move_particles(sim, fields_, disc.shape_functions(ps, 1), alpha_, smoothing_,
                                   alpha_ < 1.0 || smoothing_ > 0, walls_, shift_, smoothing_linear_exact_, adjust);
+      if (conserve_spin_) spin_removed_ = remove_spin(sim, spin_axes_, initial_angular_momentum_);
       break;
     }
     default: break;
@@ -740,6 +753,23 @@ bool IncompressibleModule::at_steady_state(const Simulation&) const {
   return steady_speed_ > 0 && max_speed_ < steady_speed_;
 }
 
+void IncompressibleModule::save_state(ModuleState& state) const {
+  if (!conserve_spin_ || !have_initial_spin_) return;
+  // The target of the spin removal (spin_removal.hpp): a restart must aim at the run's own
+  // start, not at the round-off the removal left at the checkpoint.
+  state["initial_angular_momentum_x"] = initial_angular_momentum_.x();
+  state["initial_angular_momentum_y"] = initial_angular_momentum_.y();
+  state["initial_angular_momentum_z"] = initial_angular_momentum_.z();
+}
+
+void IncompressibleModule::load_state(const ModuleState& state) {
+  const auto x = state.find("initial_angular_momentum_x"), y = state.find("initial_angular_momentum_y"),
+             z = state.find("initial_angular_momentum_z");
+  if (!conserve_spin_ || x == state.end() || y == state.end() || z == state.end()) return;
+  initial_angular_momentum_ = Vec3(x->second, y->second, z->second);
+  have_initial_spin_ = true;
+}
+
 void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const {
   const auto& ps = sim.particles();
   Vec3 momentum = Vec3::Zero();
@@ -751,9 +781,16 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
     vol += ps.volume()[p];
   }
   m.set("max_speed", max_speed_, "length/time", "largest smoothed particle speed");
+  if (conserve_spin_)
+    m.set("spin_removed", spin_removed_, "1/time",
+          "the rate of the rigid rotation removed after the last move (conserve_angular_momentum)");
   m.set("momentum_x", sim.comm().sum(momentum.x()), "mass*length/time", "total linear momentum, x");
   m.set("momentum_y", sim.comm().sum(momentum.y()), "mass*length/time", "total linear momentum, y");
   m.set("momentum_z", sim.comm().sum(momentum.z()), "mass*length/time", "total linear momentum, z");
+  const Vec3 L = angular_momentum(sim);
+  m.set("angular_momentum_x", L.x(), "mass*length^2/time", "total angular momentum about the centre of mass, x");
+  m.set("angular_momentum_y", L.y(), "mass*length^2/time", "total angular momentum about the centre of mass, y");
+  m.set("angular_momentum_z", L.z(), "mass*length^2/time", "total angular momentum about the centre of mass, z");
   m.set("divergence_rms", std::sqrt(sim.comm().sum(div2) / sim.comm().sum(vol)), "1/time",
         "volume-weighted RMS of div v^h after the correction");
   m.set("interior_density", interior_density_, "",

@@ -60,6 +60,9 @@ class IncompressibleModule : public Module {
   double max_time_step(const Simulation& sim) const override;
   bool at_steady_state(const Simulation& sim) const override;
   void add_metrics(const Simulation& sim, Metrics& metrics) const override;
+  /// With conserve_angular_momentum, the angular momentum the run started with.
+  void save_state(ModuleState& state) const override;
+  void load_state(const ModuleState& state) override;
 
   const FlowFields& fields() const { return fields_; }
   LaplacianForm laplacian_form() const { return laplacian_; }
@@ -132,6 +135,11 @@ class IncompressibleModule : public Module {
   static constexpr double kIntoWallTolerance = 0.05;
   FlowFields fields_;
   bool remove_net_force_;
+  bool conserve_spin_;                   ///< conserve_angular_momentum (spin_removal.hpp)
+  Mat3 spin_axes_ = Mat3::Zero();        ///< the free rotation axes (a projector)
+  Vec3 initial_angular_momentum_ = Vec3::Zero();
+  bool have_initial_spin_ = false;
+  double spin_removed_ = 0;              ///< |omega| removed after the last move
   Mat3 net_force_directions_ = Mat3::Zero();  ///< see remove_net_force
   LaplacianTable laplacian_table_;
   const ShapeFunctionTable* lap_ = nullptr;  ///< this step's Laplacian table

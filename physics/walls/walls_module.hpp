@@ -77,6 +77,8 @@ class WallsModule : public Module {
   Vec3 free_part(const Vec3& x, double reach, Vec3 n) const;
   /// WallSet::free_slip_translations of the case's walls.
   Mat3 free_translations() const { return walls_.free_slip_translations(); }
+  /// WallSet::free_slip_rotation_axes of the case's walls.
+  Mat3 free_rotation_axes() const { return walls_.free_slip_rotation_axes(); }
   /// The same for a velocity v of a wall particle: the components into the faces within
   /// contact distance (h the spacing) are removed.
   Vec3 remove_inflow(const Vec3& x, double h, const Vec3& v) const { return free_part(x, contact_distance_ * h, v); }

@@ -280,7 +280,7 @@ TEST(WallSet, NearestWallIsTheSmallestSignedDistance) {
   EXPECT_EQ(WallSet().nearest(c).index, WallSet::npos);
 }
 
-TEST(WallSet, FreeSlipTranslationsAreTheDirectionsNoWallActsIn) {
+TEST(WallSet, FreeSlipTranslationsAndRotationAxesAreThoseNoWallActsAlongOrAbout) {
   // A free-slip plane leaves the two directions along it; a second plane across the first
   // leaves their common line; a no-slip wall or a bounded one leaves none.
   const Vec3 n = Vec3(0.3, -0.2, 1.0).normalized();
@@ -305,6 +305,20 @@ TEST(WallSet, FreeSlipTranslationsAreTheDirectionsNoWallActsIn) {
            {"tank", WallBoundaryCondition::free_slip, 90.0});
   EXPECT_EQ(tank.free_slip_translations(), Mat3::Zero());
   EXPECT_EQ(WallSet().free_slip_translations(), Mat3::Identity());
+
+  // Rotations: about the normal of a free-slip plane (and of parallel planes), about none
+  // where planes cross or a wall has no slip, about every axis without walls.
+  EXPECT_LT((pad.free_slip_rotation_axes() - n * n.transpose()).norm(), 1e-12);
+  WallSet gap;  // a drop squeezed between a pad and a parallel chip
+  gap.add(std::make_unique<PlaneWall>("pad", Vec3::Zero(), Vec3::UnitZ()),
+          {"pad", WallBoundaryCondition::free_slip, 60.0});
+  gap.add(std::make_unique<PlaneWall>("chip", Vec3(0, 0, 1), -Vec3::UnitZ()),
+          {"chip", WallBoundaryCondition::free_slip, 90.0});
+  EXPECT_LT((gap.free_slip_rotation_axes() - Vec3::UnitZ() * Vec3::UnitZ().transpose()).norm(), 1e-12);
+  EXPECT_LT(channel.free_slip_rotation_axes().norm(), 1e-12);
+  EXPECT_EQ(sticky.free_slip_rotation_axes(), Mat3::Zero());
+  EXPECT_EQ(tank.free_slip_rotation_axes(), Mat3::Zero());
+  EXPECT_EQ(WallSet().free_slip_rotation_axes(), Mat3::Identity());
 }
 
 TEST(WallSet, ProjectOutLeavesEveryPointAtTheMinimumDistanceOfEveryWall) {

@@ -56,6 +56,11 @@ modules:
     layer_settling: 0.1
   incompressible:
     viscous_form: weak_stress
+    # The pad exerts no torque about its normal, so the drop's angular momentum about it stays
+    # zero; the step's DNI sums do not keep it so, and without this the drops spun up steadily
+    # (omega 0.02 rad/ms at 12-14 ms; the spin carried half the kinetic energy at 8 ms at 60
+    # degrees and made it grow after 9 ms: spin_removal.hpp).
+    conserve_angular_momentum: true
     shifting: 10
     # The particles of a spreading drop drift apart (Eq. 24 keeps the velocity's divergence
     # at zero, not the spacing): without this the 60-degree drop ends with the surface
