@@ -33,8 +33,13 @@
 // w +0.36%, 60.10 degrees and -0.26%, +0.66%, 119.38 (benchmarks/results/
 // cap-11-per-edge-layer-curvature-and-settling-f3526f3.txt). At 150 degrees the term without
 // the settling burst at 2.72 ms; with it the run reaches 8 ms (134.53 degrees). The kinetic
-// energy no longer decays below about 2e-3 of its peak, and after 9 ms it grows slowly (to
-// 7.8e-3 at 14 ms at 120 degrees; 4.0e-2 at 16 per edge).
+// energy then did not decay below about 2e-3 of its peak and grew after 9 ms (7.8e-3 at
+// 14 ms at 120 degrees; 4.0e-2 at 16 per edge): the growth was the drops' spin about the
+// pad's normal (spin_removal.hpp). With the spin removed, what the term leaves at 120
+// degrees is 1.6e-3 to 1.9e-3 of the peak up to 12 ms (4.3e-4 continued without the term
+// from 12 to 14 ms). A first-order low-pass of the term in time (tau 0.1 ms) made it worse:
+// 5.6e-3 and h +0.79% at 4.9 ms against 2.2e-3 and +0.03%
+// (benchmarks/results/cap-11-per-edge-spin-removal-3a4dcb8.txt).
 #include <vector>
 
 #include "framework/core/types.hpp"

@@ -87,7 +87,7 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_boolean(v, "conserve_angular_momentum", false,
               "After each move, remove the rigid rotation that the step added about the axes no wall exerts a "
               "torque about (all three for a free body, the normal of free-slip planes; spin_removal.hpp): the "
-              "DNI sums leave a net torque that spins a drop on a pad up");
+              "discrete step leaves a net torque that spins a drop on a pad up");
   add_choice(v, "pressure_prediction", "previous", {"previous", "zero"},
              "p* of Eq. 5: previous = p^n (r = 1, the paper's incremental scheme), zero = 0 (r = 0, "
              "non-incremental: the pressure is solved afresh every step)");

@@ -25,7 +25,8 @@ Teuchos::ParameterList WallAdhesionModule::valid_parameters() {
   // 120; sphere +0.51%, +0.71%, 59.90 and +1.74%, +0.61%, 120.97 (one image per particle;
   // with the arc images of wall_images.cpp +0.67%, +0.67%, 60.00 and +1.75%, +0.61%,
   // 120.98). Without the density relaxation neither is within 1%; at 16 per edge the
-  // sphere's 60-degree cap ends at -1.82%, +1.71%, 58.26 (README: Wall adhesion).
+  // sphere's 60-degree cap ends at -1.82%, +1.71%, 58.26
+  // (benchmarks/results/cap-16-per-edge-f367c9cfce85.txt).
   add_choice(v, "continuation", "sphere", {"sphere", "tangent"},
              "How the images continue the liquid across a convex contact line (wall_images.hpp): tangent = the "
              "surface's tangent at the wall reflected (exact to second order), sphere = the sphere that meets the "

@@ -69,7 +69,7 @@ def main():
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
     # The particles' volumes are constant, so their sum cannot drift: the space they fill is
     # what is checked (the interior density, relative_density.hpp, and the Voronoi volume with
-    # the cells cut at the pad, which reads 3.5% more at 60 degrees (README: Wall adhesion),
+    # the cells cut at the pad, which reads 2.9% more at 60 degrees: README, Wall adhesion),
     # are reported only).
     checks.at_most("|level-set volume - particles' volume| / particles' " + tag,
                    abs(record["level_set_volume_error"]), 0.001)

@@ -65,7 +65,7 @@ modules:
     # The particles of a spreading drop drift apart (Eq. 24 keeps the velocity's divergence
     # at zero, not the spacing): without this the 60-degree drop ends with the surface
     # enclosing 7.5% more than the particles' volume. 0.05 removes 5% of the density error
-    # per step (README: Wall adhesion has the runs at 0, 0.02 and 0.05).
+    # per step (README, Wall adhesion: the runs at 0, 0.02 and 0.05).
     density_relaxation: 0.05
     # The paper's gradient form of the pad's pressure rows (Eq. 26). The difference form,
     # the module's default (pressure_poisson.hpp), measured at 60 degrees: height, width,
@@ -83,8 +83,8 @@ modules:
     # The curvature above is smoothed over eight spacings and does not see a particle-scale
     # bump: without this term nine particles at the apex of the 120-degree cap rose 0.4
     # spacings out of the sphere by 8 ms (height +1.75%), and at 60 degrees the particles at
-    # the contact line stood 9.5 degrees steeper than the cap (README: Wall adhesion, the
-    # particle scale).
+    # the contact line stood 9.5 degrees steeper than the cap (benchmarks/results/
+    # cap-11-per-edge-layer-curvature-and-settling-f3526f3.txt).
     layer_curvature: 0.02
   wall_adhesion:
     continuation: sphere   # the liquid behind the pad continues the cap's sphere (wall_images.hpp)
