@@ -9,33 +9,28 @@ namespace ispg {
 
 namespace {
 
-struct MassMoments {
-  double mass = 0;
-  Vec3 centre = Vec3::Zero();
-};
-
 Vec3 sum(const Simulation& sim, const Vec3& v) {
   return Vec3(sim.comm().sum(v.x()), sim.comm().sum(v.y()), sim.comm().sum(v.z()));
 }
 
-MassMoments centre_of_mass(const Simulation& sim) {
+// The liquid has one density, so its centre of mass is the particles' volume-weighted centroid.
+Vec3 centre_of_mass(const Simulation& sim) {
   const auto& ps = sim.particles();
-  MassMoments m;
+  double volume = 0;
   Vec3 first = Vec3::Zero();
   for (int p = 0; p < ps.num_owned(); ++p) {
-    m.mass += ps.volume()[p];
+    volume += ps.volume()[p];
     first += ps.volume()[p] * ps.position()[p];
   }
-  m.mass = sim.comm().sum(m.mass);
-  m.centre = m.mass > 0 ? Vec3(sum(sim, first) / m.mass) : Vec3(Vec3::Zero());
-  return m;
+  volume = sim.comm().sum(volume);
+  return volume > 0 ? Vec3(sum(sim, first) / volume) : Vec3(Vec3::Zero());
 }
 
 }  // namespace
 
 Vec3 angular_momentum(const Simulation& sim) {
   const auto& ps = sim.particles();
-  const Vec3 c = centre_of_mass(sim).centre;
+  const Vec3 c = centre_of_mass(sim);
   Vec3 L = Vec3::Zero();
   for (int p = 0; p < ps.num_owned(); ++p)
     L += sim.material().density * ps.volume()[p] * (ps.position()[p] - c).cross(ps.velocity()[p]);
@@ -44,7 +39,7 @@ Vec3 angular_momentum(const Simulation& sim) {
 
 double remove_spin(Simulation& sim, const Mat3& axes, const Vec3& target) {
   auto& ps = sim.particles();
-  const Vec3 c = centre_of_mass(sim).centre;
+  const Vec3 c = centre_of_mass(sim);
   const double rho = sim.material().density;
   Vec3 L = Vec3::Zero();
   Mat3 inertia = Mat3::Zero();
