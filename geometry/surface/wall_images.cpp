@@ -16,6 +16,8 @@ namespace {
 // At most this many images per particle along the arc its cell maps to (add_colour says
 // why there are several); a longer arc gets them more than a spacing apart.
 constexpr int kMaxArcImages = 64;
+// An arc no longer than a spacing by more than this fraction of one is one image.
+constexpr double kArcRoundOff = 1e-9;
 
 }  // namespace
 
@@ -142,17 +144,45 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
         const double r_cell = std::max(r, 0.5 * s);
         const double angle = r < 0.5 * s ? 2.0 + (2.0 * kPi - 2.0) * (1.0 - 2.0 * r / s) : s / r;
-        const int count = std::clamp(static_cast<int>(std::ceil(angle * moved / s)), 1, kMaxArcImages);
+        // The arc's length in spacings is exactly 1 + move / r where the cell does not reach
+        // the centre: where move is 0 (theta = 90 degrees, cot of the order of 1e-17) the
+        // ceiling of its rounded value made one image or two by round-off, and a change
+        // that only reordered sums moved the curvature of test_wall_images' 90-degree caps
+        // by 3e-3 of its bias. kArcRoundOff takes such an arc as one spacing long.
+        const int count =
+            std::clamp(static_cast<int>(std::ceil(angle * moved / s - kArcRoundOff)), 1, kMaxArcImages);
         volume *= (r_cell + move) / r_cell / count;
         const Vec3 e_r = foot / r;
         if (count == 1) {
           add_image(centre + moved * e_r - d * n_w);
           continue;
         }
+        // The images sit at beta = angle ((i + 1/2) / count - 1/2), symmetric about e_r, so
+        // they come in pairs +-beta, one step of angle / count apart: the cosines and sines
+        // follow by rotating one step at a time from the middle, and a cap run calls one
+        // sincos per particle instead of one per image (sincos took 9.7% of the run:
+        // perf over 100 steps of tutorial 01 at 60 degrees; the surface tension's time
+        // fell to 0.874 of it, benchmarks/results/compare-01_solder_cube_to_cap-arc-
+        // image-rotation.txt).
         const Vec3 e_t = n_w.cross(e_r);
-        for (int i = 0; i < count; ++i) {
-          const double beta = angle * ((i + 0.5) / count - 0.5);
-          add_image(centre + moved * (std::cos(beta) * e_r + std::sin(beta) * e_t) - d * n_w);
+        const Vec3 mid = centre + moved * e_r - d * n_w;
+        const Vec3 u = moved * e_r, v = moved * e_t;  // the image at beta is mid + (cos - 1) u + sin v
+        // The half step's sine and cosine give the step's (double angle), and the first
+        // beta > 0 is the step for an odd count (the middle image at beta = 0), the half
+        // step for an even one.
+        const double half_step = 0.5 * angle / count;
+        const double cos_half = std::cos(half_step), sin_half = std::sin(half_step);
+        const double cos_step = 1.0 - 2.0 * sin_half * sin_half, sin_step = 2.0 * sin_half * cos_half;
+        double cos_beta = count % 2 == 1 ? cos_step : cos_half;
+        double sin_beta = count % 2 == 1 ? sin_step : sin_half;
+        if (count % 2 == 1) add_image(mid);
+        for (int pair = 0; pair < count / 2; ++pair) {
+          const Vec3 radial_part = mid + (cos_beta - 1.0) * u;
+          add_image(radial_part + sin_beta * v);
+          add_image(radial_part - sin_beta * v);
+          const double next_cos = cos_beta * cos_step - sin_beta * sin_step;
+          sin_beta = sin_beta * cos_step + cos_beta * sin_step;
+          cos_beta = next_cos;
         }
       }
     });
