@@ -26,32 +26,42 @@ Vec3 centre_of_mass(const Simulation& sim) {
   return volume > 0 ? Vec3(sum(sim, first) / volume) : Vec3(Vec3::Zero());
 }
 
+// About the centre of mass c: L = sum m (x - c) x v and, if asked for, the inertia tensor
+// I = sum m (|x - c|^2 1 - (x - c)(x - c)^T); one pass for both, for the metric and the removal.
+struct RotationSums {
+  Vec3 centre = Vec3::Zero();
+  Vec3 angular_momentum = Vec3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+
+RotationSums rotation_about_centre(const Simulation& sim, bool with_inertia) {
+  const auto& ps = sim.particles();
+  const double rho = sim.material().density;
+  RotationSums out;
+  out.centre = centre_of_mass(sim);
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    const Vec3 r = ps.position()[p] - out.centre;
+    const double m = rho * ps.volume()[p];
+    out.angular_momentum += m * r.cross(ps.velocity()[p]);
+    if (with_inertia) out.inertia += m * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  out.angular_momentum = sum(sim, out.angular_momentum);
+  if (with_inertia)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out.inertia(i, j) = sim.comm().sum(out.inertia(i, j));
+  return out;
+}
+
 }  // namespace
 
-Vec3 angular_momentum(const Simulation& sim) {
-  const auto& ps = sim.particles();
-  const Vec3 c = centre_of_mass(sim);
-  Vec3 L = Vec3::Zero();
-  for (int p = 0; p < ps.num_owned(); ++p)
-    L += sim.material().density * ps.volume()[p] * (ps.position()[p] - c).cross(ps.velocity()[p]);
-  return sum(sim, L);
-}
+Vec3 angular_momentum(const Simulation& sim) { return rotation_about_centre(sim, false).angular_momentum; }
 
 double remove_spin(Simulation& sim, const Mat3& axes, const Vec3& target) {
   auto& ps = sim.particles();
-  const Vec3 c = centre_of_mass(sim);
-  const double rho = sim.material().density;
-  Vec3 L = Vec3::Zero();
-  Mat3 inertia = Mat3::Zero();
-  for (int p = 0; p < ps.num_owned(); ++p) {
-    const Vec3 r = ps.position()[p] - c;
-    const double m = rho * ps.volume()[p];
-    L += m * r.cross(ps.velocity()[p]);
-    inertia += m * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
-  }
-  L = sum(sim, L);
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) inertia(i, j) = sim.comm().sum(inertia(i, j));
+  const RotationSums now = rotation_about_centre(sim, true);
+  const Vec3& c = now.centre;
+  const Vec3& L = now.angular_momentum;
+  const Mat3& inertia = now.inertia;
   // omega = (A I A)^+ A (L - L0): the pseudo-inverse on the free axes only (A is 0, a rank-1
   // projector or the identity).
   const Mat3 restricted = axes * inertia * axes;
