@@ -28,9 +28,15 @@ namespace {
 
 const std::string kCase = std::string(ISPG_SOURCE_DIR) + "/tests/cases/diffusion_periodic.yaml";
 
+// An empty output directory for one run (collective): what an earlier build left there
+// (a history with other columns) would make a restarted run refuse to continue it.
 std::string scratch(const std::string& name) {
-  return std::string(ISPG_BINARY_DIR) + "/test_output/restart/np" +
-         std::to_string(Communicator().size()) + "/" + name;
+  Communicator comm;
+  const std::string dir =
+      std::string(ISPG_BINARY_DIR) + "/test_output/restart/np" + std::to_string(comm.size()) + "/" + name;
+  if (comm.is_root()) std::filesystem::remove_all(dir);  // one rank: concurrent removal races
+  comm.barrier();
+  return dir;
 }
 
 // Final state by global id: position and one scalar field (temperature, pressure).
@@ -183,8 +189,6 @@ TEST(Restart, BlowUpStopsWithMessageAndSavesTheLastGoodState) {
   input.sublist("modules").sublist("nan_injector").set("at_step", 3);
   params::validate_and_fill(input, valid, {kCase, ISPG_SOURCE_DIR});
   const std::string dir = scratch("blow_up");
-  if (comm.is_root()) std::filesystem::remove_all(dir);  // one rank: concurrent removal races
-  comm.barrier();
   Simulation sim(input, comm, registry);
   RunOutput output(dir, false, 2, comm);
   RunOptions options;
