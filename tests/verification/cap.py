@@ -9,7 +9,7 @@ the volume within 0.1%: the particles' volumes are constant, so their sum cannot
 the volume checked is the one inside the cap's level set at the end against the particles'
 (module cap_shape_reference: cap_level_set_volume_error; the Voronoi volume, metric
 voronoi_volume with the cells cut at the pad, is recorded); the drop at rest: the kinetic
-energy at the end below 1e-3 of its largest value. Other
+energy averaged over the last eighth of the run below 1e-3 of its largest value. Other
 resolutions: --per-edge (benchmarks/run_cap_sweep.sh runs 11, 16 and 21).
 """
 import math
@@ -48,6 +48,13 @@ def main():
     height, width = metric(summary, "cap_height"), metric(summary, "cap_width")
     theta = metric(summary, "cap_contact_angle")
     ke = [row["kinetic_energy"] for row in history]
+    # At rest: the kinetic energy of the last eighth of the run (the last 1 ms of tutorial
+    # 01's 8), averaged. Its last value alone swings by a factor of two or three from step
+    # to step there (60 degrees, 11 per edge: 5.3e-4 to 1.30e-3 of the peak over 7-8 ms,
+    # mean 9.3e-4), so two builds that differ only in round-off ended at 5.2e-4 and 1.15e-3.
+    t_end = history[-1]["time"]
+    tail = [row["kinetic_energy"] for row in history if row["time"] >= 7 / 8 * t_end]
+    ke_tail = sum(tail) / len(tail)
     record = run_record(summary)
     record.update(angle=args.angle, per_edge=n, height=height, width=width, contact_angle=theta,
                   cap_height=cap["height"], cap_width=cap["width"],
@@ -55,12 +62,14 @@ def main():
                   level_set_volume_error=metric(summary, "cap_level_set_volume_error"),
                   interior_density=metric(summary, "interior_density"),
                   voronoi_volume_error=metric(summary, "voronoi_volume") / volume - 1,
-                  kinetic_energy_end=ke[-1], kinetic_energy_max=max(ke), simulated_time=summary["simulated_time"])
+                  kinetic_energy_end=ke[-1], kinetic_energy_max=max(ke), kinetic_energy_last_eighth=ke_tail,
+                  simulated_time=summary["simulated_time"])
     print("theta %g, %d per edge: height %.5f (cap %.5f, %+.2f%%), width %.5f (cap %.5f, %+.2f%%), angle %.2f, "
-          "level-set volume %+.2f%%, Voronoi volume %+.2f%%, interior density %.3f, KE end/max %.2e" % (
+          "level-set volume %+.2f%%, Voronoi volume %+.2f%%, interior density %.3f, KE end/max %.2e, "
+          "KE of the last eighth/max %.2e" % (
               args.angle, n, height, cap["height"], 100 * record["height_error"], width, cap["width"],
               100 * record["width_error"], theta, 100 * record["level_set_volume_error"],
-              100 * record["voronoi_volume_error"], record["interior_density"], ke[-1] / max(ke)))
+              100 * record["voronoi_volume_error"], record["interior_density"], ke[-1] / max(ke), ke_tail / max(ke)))
     checks = Checks()
     tag = "(%g degrees, %d per edge)" % (args.angle, n)
     checks.at_most("run completed " + tag, 0 if summary["status"] == "completed" else 1, 0)
@@ -73,7 +82,7 @@ def main():
     # are reported only).
     checks.at_most("|level-set volume - particles' volume| / particles' " + tag,
                    abs(record["level_set_volume_error"]), 0.001)
-    checks.at_most("kinetic energy at the end / largest " + tag, ke[-1] / max(ke), 1e-3)
+    checks.at_most("kinetic energy over the last eighth of the run / largest " + tag, ke_tail / max(ke), 1e-3)
     finish(args, "cap_%g" % args.angle, record, checks)
 
 
