@@ -16,9 +16,14 @@ namespace ispg {
 
 namespace {
 // The Newton search for the level set stops moving a point once its step is below this
-// fraction of its support: the level set is then found to round-off (Newton converges
-// quadratically, and most points arrive in three or four of the six iterations).
-constexpr double kNewtonTolerance = 1e-9;
+// fraction of its support. Newton converges quadratically: after a step of delta a the
+// colour is off 1/2 by about |H| (delta a)^2 / 2, the point off the level set by about
+// delta^2 a, 1e-12 of the support here (most points arrive in three or four of the six
+// iterations). Measured against 1e-9 over 100 steps of tutorial 01 at 60 degrees: the
+// surface tension took 0.81 of the time, and the last history row differed by at most
+// 1.9e-5 relative but in the sums that are zero to round-off (angular momentum, the spin
+// removed: benchmarks/results/compare-01_solder_cube_to_cap-newton-tolerance.txt).
+constexpr double kNewtonTolerance = 1e-6;
 
 // The colour's neighbour rows are searched once per estimate over the support plus this
 // fraction of it and kept while the points move (moving_point_neighbours.hpp): the Newton
