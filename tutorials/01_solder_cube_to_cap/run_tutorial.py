@@ -15,6 +15,7 @@ those of a 1 mm^3 cap at 60 and 120 degrees; the ISPG values below are the paper
 for those two tables.
 """
 import argparse
+import csv
 import glob
 import json
 import math
@@ -53,6 +54,17 @@ def run(ispg, out, angle, extra):
         sys.exit("the run at %g degrees wrote no summary (log: %s)\n%s" % (angle, folder + ".log", result.stdout[-2000:]))
     with open(summary_file) as f:
         return folder, json.load(f)
+
+
+def rest_ratio(folder):
+    """The kinetic energy averaged over the last eighth of the run against its largest value
+    (history.csv): how near the drop is to rest. Its last value alone swings by a factor of
+    two or three from step to step."""
+    with open(os.path.join(folder, "history.csv")) as f:
+        rows = [(float(r["time"]), float(r["kinetic_energy"])) for r in csv.DictReader(f)]
+    end = rows[-1][0]
+    tail = [k for t, k in rows if t >= 7 / 8 * end]
+    return sum(tail) / len(tail) / max(k for _, k in rows)
 
 
 def metric(summary, name):
@@ -109,14 +121,14 @@ def main():
         h, w, th = metric(s, "cap_height"), metric(s, "cap_width"), metric(s, "cap_contact_angle")
         png = os.path.join(args.out, "cross_section_%g.png" % angle)
         plot(folder, angle, cap, png)
-        rows.append((angle, s, cap, h, w, th, png))
+        rows.append((angle, s, cap, h, w, th, png, folder))
 
     print()
     print("1 mm^3 solder cube (11 per edge) on a free-slip pad; references: the spherical cap of the cube's volume")
     print("%6s | %8s %8s %8s %14s | %8s %8s %8s %14s | %7s | %6s %6s %9s %9s %9s" % (
         "angle", "height", "cap", "error", "paper ISPG", "width", "cap", "error", "paper ISPG", "angle",
-        "steps", "wall s", "KE end", "vol drift", "level set"))
-    for angle, s, cap, h, w, th, png in rows:
+        "steps", "wall s", "KE rest", "vol drift", "level set"))
+    for angle, s, cap, h, w, th, png, folder in rows:
         paper = PAPER_ISPG.get(angle)
         ph = "%.3f (%+.2f%%)" % (paper["height"], 100 * (paper["height"] / cap["height"] - 1)) if paper else "-"
         pw = "%.3f (%+.2f%%)" % (paper["width"], 100 * (paper["width"] / cap["width"] - 1)) if paper else "-"
@@ -124,8 +136,9 @@ def main():
         level_set = metric(s, "cap_level_set_volume_error")
         print("%6g | %8.4f %8.4f %+7.2f%% %14s | %8.4f %8.4f %+7.2f%% %14s | %7.2f | %6d %6.0f %9.2e %9.2e %+8.2f%%" % (
             angle, h, cap["height"], 100 * (h / cap["height"] - 1), ph, w, cap["width"], 100 * (w / cap["width"] - 1),
-            pw, th, s["steps"], s["wall_seconds"], s["kinetic_energy"], drift, 100 * level_set))
-    print("vol drift: the particles' volume; level set: the volume inside the measured surface against it")
+            pw, th, s["steps"], s["wall_seconds"], rest_ratio(folder), drift, 100 * level_set))
+    print("KE rest: the kinetic energy over the last eighth of the run / its peak; vol drift: the particles' volume;")
+    print("level set: the volume inside the measured surface against it")
     for row in rows:
         print("cross-section:", row[6])
 
