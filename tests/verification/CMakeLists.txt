@@ -57,9 +57,9 @@ set_tests_properties(verification.hydrostatic verification.taylor_green PROPERTI
 
 # The solder cube of tutorial 01 on a pad at five contact angles (cap.py), pending: height,
 # width and angle pass at 60, 90 and 120 degrees, but no angle passes the volume check (the
-# level set reads -0.4% to +1.4% against 0.1%), 120 degrees ends at 1.7e-3 of its peak
-# kinetic energy (1e-3 asked), 30 degrees stops near 89 degrees and 150 degrees bursts at
-# 5 ms (README: Wall adhesion).
+# level set reads -0.4% to +1.4% against 0.1%), 120 degrees holds 1.8e-3 of its peak kinetic
+# energy over the last millisecond (1e-3 asked), 30 degrees stops near 89 degrees and 150
+# degrees near 135 (or bursts at 5 ms, depending on round-off) (README: Wall adhesion).
 foreach(angle 30 60 90 120 150)
   add_test(NAME verification.cap_${angle}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cap.py --ispg $<TARGET_FILE:ispg>
