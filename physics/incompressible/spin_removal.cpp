@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include "framework/run/simulation.hpp"
+#include "physics/verification/drop_volume.hpp"
 
 namespace ispg {
 
@@ -11,19 +12,6 @@ namespace {
 
 Vec3 sum(const Simulation& sim, const Vec3& v) {
   return Vec3(sim.comm().sum(v.x()), sim.comm().sum(v.y()), sim.comm().sum(v.z()));
-}
-
-// The liquid has one density, so its centre of mass is the particles' volume-weighted centroid.
-Vec3 centre_of_mass(const Simulation& sim) {
-  const auto& ps = sim.particles();
-  double volume = 0;
-  Vec3 first = Vec3::Zero();
-  for (int p = 0; p < ps.num_owned(); ++p) {
-    volume += ps.volume()[p];
-    first += ps.volume()[p] * ps.position()[p];
-  }
-  volume = sim.comm().sum(volume);
-  return volume > 0 ? Vec3(sum(sim, first) / volume) : Vec3(Vec3::Zero());
 }
 
 // About the centre of mass c: L = sum m (x - c) x v and, if asked for, the inertia tensor
@@ -38,7 +26,9 @@ RotationSums rotation_about_centre(const Simulation& sim, bool with_inertia) {
   const auto& ps = sim.particles();
   const double rho = sim.material().density;
   RotationSums out;
-  out.centre = centre_of_mass(sim);
+  // The liquid has one density, so its centre of mass is the particles' volume-weighted
+  // centroid, the drops' own (drop_volume.hpp).
+  out.centre = drop_volume(sim).centroid;
   for (int p = 0; p < ps.num_owned(); ++p) {
     const Vec3 r = ps.position()[p] - out.centre;
     const double m = rho * ps.volume()[p];
