@@ -83,9 +83,11 @@ def plot(folder, angle, cap, png):
     last = sorted(glob.glob(os.path.join(folder, "particles", "step_*.h5")))[-1]
     with h5py.File(last, "r") as f:
         x = f["fields/position"][:]
+        # The particles' spacing from their volume, so that a run at another resolution
+        # (--set scene.blocks.solder.spacing=...) gets a slab of its own spacing.
+        spacing = float(np.cbrt(np.median(f["fields/volume"][:])))
     centre = x[:, :2].mean(axis=0)
     # The slab through the axis one spacing thick, as a cut would show it.
-    spacing = 1.0 / 11
     slab = np.abs(x[:, 1] - centre[1]) < 0.5 * spacing
     fig, ax = plt.subplots(figsize=(6, 3.6))
     ax.plot(x[slab, 0] - centre[0], x[slab, 2], "o", ms=4, color="tab:blue", label="particles (slab |y| < h/2)")
