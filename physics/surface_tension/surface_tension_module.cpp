@@ -57,6 +57,18 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
            "level set (geometry/surface/layer_curvature.hpp, over 2.1 spacings), the particle-scale part the "
            "smoothing removes; 0 = none",
            0.0, 1.0);
+  // Why a reference: with the radii in the particles' own spacing, refining the lattice
+  // shrinks the smoothing with it, and the curvature's particle-scale scatter, about the same
+  // in spacings, grows against 1 / R: on the lattice caps of test_wall_images the mean error
+  // away from the wall went from 0.8% (11 per edge) to 1.9% (16) at 90 degrees with the
+  // supports at 8 and 5 spacings, and to 0.7% with them at the same lengths. Tutorial 01 at
+  // 16 per edge, 90 degrees (8 ms, at rest): width -1.41%, angle 91.82 with the radii in
+  // spacings, -0.21% and 90.88 with them as lengths (README: Wall adhesion).
+  add_real(v, "reference_spacing", 0.0, "length",
+           "The spacing the radii above are counted in: 0 = the particles' own, so the smoothing shrinks as the "
+           "lattice refines; a length keeps every radius a fixed length (a finer lattice samples the same "
+           "smoothing more densely). layer_curvature's neighbourhood stays in the particles' own spacing",
+           0.0);
   return v;
 }
 
@@ -70,6 +82,7 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
       diffusion_correction_(p.get<bool>("diffusion_correction")),
       diffusion_low_pass_(p.get<std::string>("diffusion_correction_form") == "low_pass"),
       layer_curvature_(p.get<double>("layer_curvature")),
+      reference_spacing_(p.get<double>("reference_spacing")),
       fields_(FlowFields::add_to(sim.particles())) {
   if (!colour_ && (diffusion_correction_ || layer_curvature_ > 0))
     throw InputError(std::string("modules.surface_tension: ") +
@@ -132,15 +145,16 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
   auto& kappa = ps.scalar(curvature_);
   std::fill(kappa.begin(), kappa.end(), 0.0);
   SurfaceCurvature c;
+  const double unit = reference_spacing_ > 0 ? reference_spacing_ : h;  // of the radii in spacings
   if (h > 0 && colour_) {
-    ColourCurvatureSettings settings{"wendland_c2", colour_support_ * h, averaging_radius_ * h};
+    ColourCurvatureSettings settings{"wendland_c2", colour_support_ * unit, averaging_radius_ * unit};
     settings.diffusion_correction = diffusion_correction_;
     settings.diffusion_form = diffusion_low_pass_ ? DiffusionUndo::LowPass : DiffusionUndo::Unsharp;
     settings.layer_weight = layer_curvature_;
     settings.layer_radius = kLayerRadius * h;
     c = ColourCurvature(settings).estimate(points);
   } else if (h > 0) {
-    c = JetCurvature(JetCurvatureSettings{fit_radius_ * h, degree_, smoothing_radius_ * h, averaging_radius_ * h})
+    c = JetCurvature(JetCurvatureSettings{fit_radius_ * unit, degree_, smoothing_radius_ * unit, averaging_radius_ * unit})
             .estimate(points);
   }
   const double gamma = sim.material().surface_tension;

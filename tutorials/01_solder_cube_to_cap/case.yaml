@@ -86,6 +86,12 @@ modules:
     # the contact line stood 9.5 degrees steeper than the cap (benchmarks/results/
     # cap-11-per-edge-layer-curvature-and-settling-f3526f3.txt).
     layer_curvature: 0.02
+    # The radii above are counted in spacings of 11 per edge, so at 16 and 21 per edge they
+    # keep their lengths and the finer lattice samples the same smoothing more densely: with
+    # them in the particles' own spacing the 90-degree cap at 16 per edge came to rest with
+    # width -1.41% and 91.82 degrees, with them as lengths -0.21% and 90.88 (11 per edge:
+    # -0.68%, 90.80; README: Wall adhesion). At 11 per edge this changes nothing.
+    reference_spacing: 0.0909090909090909
   wall_adhesion:
     continuation: sphere   # the liquid behind the pad continues the cap's sphere (wall_images.hpp)
   cap_shape_reference: {wall: pad}
