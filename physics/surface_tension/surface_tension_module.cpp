@@ -67,7 +67,8 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
   add_real(v, "reference_spacing", 0.0, "length",
            "The spacing the radii above are counted in: 0 = the particles' own, so the smoothing shrinks as the "
            "lattice refines; a length keeps every radius a fixed length (a finer lattice samples the same "
-           "smoothing more densely). layer_curvature's neighbourhood stays in the particles' own spacing",
+           "smoothing more densely), and layer_curvature's weight goes with h / reference_spacing (its "
+           "neighbourhood stays in the particles' own spacing)",
            0.0);
   return v;
 }
@@ -150,7 +151,12 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
     ColourCurvatureSettings settings{"wendland_c2", colour_support_ * unit, averaging_radius_ * unit};
     settings.diffusion_correction = diffusion_correction_;
     settings.diffusion_form = diffusion_low_pass_ ? DiffusionUndo::LowPass : DiffusionUndo::Unsharp;
-    settings.layer_weight = layer_curvature_;
+    // The layer term's curvature of a bump a given fraction of a spacing high grows as 1 / h
+    // (layer_curvature.hpp: 4 (dbar - d) / <rho^2>); with a reference spacing its weight goes
+    // with h / reference so that its pressure on such a bump stays what it was at the
+    // reference. Tutorial 01, 90 degrees, 16 per edge, radii as lengths, at 3.6 ms: h +1.42%,
+    // w -0.62%, 91.16 degrees with the weight 0.02, +0.35%, +0.37%, 89.99 with 0.02 * 11 / 16.
+    settings.layer_weight = layer_curvature_ * (reference_spacing_ > 0 ? h / reference_spacing_ : 1.0);
     settings.layer_radius = kLayerRadius * h;
     c = ColourCurvature(settings).estimate(points);
   } else if (h > 0) {
