@@ -154,8 +154,10 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
     // The layer term's curvature of a bump a given fraction of a spacing high grows as 1 / h
     // (layer_curvature.hpp: 4 (dbar - d) / <rho^2>); with a reference spacing its weight goes
     // with h / reference so that its pressure on such a bump stays what it was at the
-    // reference. Tutorial 01, 90 degrees, 16 per edge, radii as lengths, at 3.6 ms: h +1.42%,
-    // w -0.62%, 91.16 degrees with the weight 0.02, +0.35%, +0.37%, 89.99 with 0.02 * 11 / 16.
+    // reference. Tutorial 01 at 16 per edge, radii as lengths, 8 ms, weight 0.02 against
+    // 0.02 * 11 / 16: 90 degrees h +1.34%, w -0.21%, 90.88 against +0.87%, +0.32%, 90.31; 120
+    // degrees -0.32%, +0.39%, 119.10 against +0.58%, +0.17%, 119.85 (the angles nearer, the
+    // 120-degree height not; benchmarks/results/cap-16-per-edge-reference-spacing-aa03667.txt).
     settings.layer_weight = layer_curvature_ * (reference_spacing_ > 0 ? h / reference_spacing_ : 1.0);
     settings.layer_radius = kLayerRadius * h;
     c = ColourCurvature(settings).estimate(points);
