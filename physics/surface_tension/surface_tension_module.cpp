@@ -57,19 +57,16 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
            "level set (geometry/surface/layer_curvature.hpp, over 2.1 spacings), the particle-scale part the "
            "smoothing removes; 0 = none",
            0.0, 1.0);
-  // Why a reference: with the radii in the particles' own spacing, refining the lattice
-  // shrinks the smoothing with it, and the curvature's particle-scale scatter, about the same
-  // in spacings, grows against 1 / R: on the lattice caps of test_wall_images the mean error
-  // away from the wall went from 0.8% (11 per edge) to 1.9% (16) at 90 degrees with the
-  // supports at 8 and 5 spacings, and to 0.7% with them at the same lengths. Tutorial 01 at
-  // 16 per edge, 90 degrees (8 ms, at rest): width -1.41%, angle 91.82 with the radii in
-  // spacings, -0.21% and 90.88 with them as lengths (README: Wall adhesion).
+  // Why a reference, and what the layer weight's scaling did: curvature_lengths.hpp.
   add_real(v, "reference_spacing", 0.0, "length",
            "The spacing the radii above are counted in: 0 = the particles' own, so the smoothing shrinks as the "
            "lattice refines; a length keeps every radius a fixed length (a finer lattice samples the same "
-           "smoothing more densely), and layer_curvature's weight goes with h / reference_spacing (its "
-           "neighbourhood stays in the particles' own spacing)",
+           "smoothing more densely; physics/surface_tension/curvature_lengths.hpp)",
            0.0);
+  add_choice(v, "layer_curvature_scaling", "constant", {"constant", "spacing"},
+             "layer_curvature's weight: constant = as given at every spacing; spacing = it goes with h / "
+             "reference_spacing, so that its pressure on a bump of a given fraction of a spacing stays what it is "
+             "at the reference (needs reference_spacing > 0; curvature_lengths.hpp)");
   return v;
 }
 
@@ -83,12 +80,16 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
       diffusion_correction_(p.get<bool>("diffusion_correction")),
       diffusion_low_pass_(p.get<std::string>("diffusion_correction_form") == "low_pass"),
       layer_curvature_(p.get<double>("layer_curvature")),
-      reference_spacing_(p.get<double>("reference_spacing")),
+      lengths_{p.get<double>("reference_spacing"), p.get<std::string>("layer_curvature_scaling") == "spacing"},
       fields_(FlowFields::add_to(sim.particles())) {
   if (!colour_ && (diffusion_correction_ || layer_curvature_ > 0))
     throw InputError(std::string("modules.surface_tension: ") +
                      (diffusion_correction_ ? "diffusion_correction" : "layer_curvature") +
                      " works on the colour estimator's level set; set estimator: colour, or turn it off for jet");
+  if (lengths_.layer_weight_scaled && !(lengths_.reference_spacing > 0))
+    throw InputError("modules.surface_tension: layer_curvature_scaling: spacing scales the weight by h / "
+                     "reference_spacing; set reference_spacing (a length, e.g. the spacing the weight was chosen at) "
+                     "or use layer_curvature_scaling: constant");
   if (colour_ && diffusion_correction_ && !(averaging_radius_ > 0))
     throw InputError("modules.surface_tension: diffusion_correction takes its surface Laplacian from a second "
                      "average, so it needs averaging_radius > 0; set diffusion_correction: false to use no averaging");
@@ -146,23 +147,17 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
   auto& kappa = ps.scalar(curvature_);
   std::fill(kappa.begin(), kappa.end(), 0.0);
   SurfaceCurvature c;
-  const double unit = reference_spacing_ > 0 ? reference_spacing_ : h;  // of the radii in spacings
   if (h > 0 && colour_) {
-    ColourCurvatureSettings settings{"wendland_c2", colour_support_ * unit, averaging_radius_ * unit};
+    ColourCurvatureSettings settings{"wendland_c2", lengths_.length(colour_support_, h),
+                                     lengths_.length(averaging_radius_, h)};
     settings.diffusion_correction = diffusion_correction_;
     settings.diffusion_form = diffusion_low_pass_ ? DiffusionUndo::LowPass : DiffusionUndo::Unsharp;
-    // The layer term's curvature of a bump a given fraction of a spacing high grows as 1 / h
-    // (layer_curvature.hpp: 4 (dbar - d) / <rho^2>); with a reference spacing its weight goes
-    // with h / reference so that its pressure on such a bump stays what it was at the
-    // reference. Tutorial 01 at 16 per edge, radii as lengths, 8 ms, weight 0.02 against
-    // 0.02 * 11 / 16: 90 degrees h +1.34%, w -0.21%, 90.88 against +0.87%, +0.32%, 90.31; 120
-    // degrees -0.32%, +0.39%, 119.10 against +0.58%, +0.17%, 119.85 (the angles nearer, the
-    // 120-degree height not; benchmarks/results/cap-16-per-edge-reference-spacing-aa03667.txt).
-    settings.layer_weight = layer_curvature_ * (reference_spacing_ > 0 ? h / reference_spacing_ : 1.0);
+    settings.layer_weight = lengths_.layer_weight(layer_curvature_, h);
     settings.layer_radius = kLayerRadius * h;
     c = ColourCurvature(settings).estimate(points);
   } else if (h > 0) {
-    c = JetCurvature(JetCurvatureSettings{fit_radius_ * unit, degree_, smoothing_radius_ * unit, averaging_radius_ * unit})
+    c = JetCurvature(JetCurvatureSettings{lengths_.length(fit_radius_, h), degree_, lengths_.length(smoothing_radius_, h),
+                                             lengths_.length(averaging_radius_, h)})
             .estimate(points);
   }
   const double gamma = sim.material().surface_tension;

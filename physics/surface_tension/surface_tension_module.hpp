@@ -9,7 +9,7 @@
 // free-surface particles (geometry/surface/jet_curvature.hpp), or "colour", the level set
 // of the particles' colour function (geometry/surface/colour_curvature.hpp), with radii
 // given in particle spacings (of `reference_spacing` if set, so that they stay fixed lengths
-// under refinement). The defaults are the settings measured best in
+// under refinement; curvature_lengths.hpp). The defaults are the settings measured best in
 // verification.curvature and verification.static_drop: colour (jet is better on jittered
 // surface points, 1.2-1.7% at 20 per diameter, but a drop cut from a lattice starts as a
 // staircase, on which jet errs by 12-150% and colour by 2-10%).
@@ -30,6 +30,7 @@
 #include "framework/particles/particle_set.hpp"
 #include "geometry/surface/surface_curvature.hpp"
 #include "physics/incompressible/flow_fields.hpp"
+#include "physics/surface_tension/curvature_lengths.hpp"
 
 namespace ispg {
 
@@ -55,7 +56,7 @@ class SurfaceTensionModule : public Module {
   bool diffusion_correction_;
   bool diffusion_low_pass_;  ///< diffusion_correction_form: low_pass
   double layer_curvature_;
-  double reference_spacing_;  ///< the length the radii are in spacings of; 0 = each step's h
+  CurvatureLengths lengths_;  ///< the radii's lengths and the layer weight at a spacing
   /// Radius of the layer curvature's neighbourhood, in spacings: the nearest and the
   /// diagonal neighbours of a lattice face (h, sqrt(2) h) weigh in, the next ones (2 h) barely.
   static constexpr double kLayerRadius = 2.1;

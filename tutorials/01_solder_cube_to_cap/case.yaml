@@ -87,12 +87,11 @@ modules:
     # cap-11-per-edge-layer-curvature-and-settling-f3526f3.txt).
     layer_curvature: 0.02
     # The radii above are counted in spacings of 11 per edge, so at 16 and 21 per edge they
-    # keep their lengths and the finer lattice samples the same smoothing more densely, and
-    # the layer term's weight goes with the spacing (0.02 * 11 / 16 at 16 per edge). The
-    # 90-degree cap at 16 per edge: h +1.76%, w -1.41%, 91.82 degrees at 8 ms with neither;
-    # +1.34%, -0.21%, 90.88 with the radii as lengths; with the weight scaled too, README:
-    # Wall adhesion (11 per edge: +0.71%, -0.68%, 90.80). At 11 per edge this changes nothing.
+    # keep their lengths, and the layer term's weight goes with the spacing (0.02 * 11 / 16 at
+    # 16 per edge; physics/surface_tension/curvature_lengths.hpp). At 11 per edge neither
+    # changes anything; what they did at 16: benchmarks/results/cap-16-per-edge-reference-spacing-aa03667.txt.
     reference_spacing: 0.0909090909090909
+    layer_curvature_scaling: spacing
   wall_adhesion:
     continuation: sphere   # the liquid behind the pad continues the cap's sphere (wall_images.hpp)
   cap_shape_reference: {wall: pad}

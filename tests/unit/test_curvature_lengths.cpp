@@ -1,0 +1,62 @@
+// The surface tension's radii and layer weight at a spacing (curvature_lengths.hpp): with no
+// reference they are counted in the particles' own spacing; with a reference spacing they keep
+// their lengths at any spacing, and the layer weight goes with h / reference only when
+// layer_curvature_scaling asks for it. Tutorial 01 sets both at 11 per edge; the module refuses
+// the scaling without a reference.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "framework/core/error.hpp"
+#include "physics/surface_tension/curvature_lengths.hpp"
+#include "tests/support/case_simulation.hpp"
+
+namespace ispg {
+namespace {
+
+TEST(CurvatureLengths, WithoutAReferenceTheRadiiAreInTheParticlesOwnSpacing) {
+  const CurvatureLengths own{};
+  for (const double h : {1.0 / 11, 1.0 / 16, 1.0 / 21}) {
+    EXPECT_DOUBLE_EQ(own.length(8.0, h), 8.0 * h);
+    EXPECT_DOUBLE_EQ(own.length(5.0, h), 5.0 * h);
+    EXPECT_DOUBLE_EQ(own.layer_weight(0.02, h), 0.02);
+  }
+}
+
+TEST(CurvatureLengths, WithAReferenceTheRadiiKeepTheirLengthsAtAFinerSpacing) {
+  const double reference = 1.0 / 11;
+  const CurvatureLengths fixed{reference, false};
+  const CurvatureLengths scaled{reference, true};
+  for (const double per_edge : {11.0, 16.0, 21.0}) {
+    const double h = 1.0 / per_edge;
+    // Support 8 and averaging 5 spacings of 11 per edge: 8 / 11 and 5 / 11 of a millimetre.
+    EXPECT_NEAR(fixed.length(8.0, h), 8.0 / 11, 1e-15);
+    EXPECT_NEAR(fixed.length(5.0, h), 5.0 / 11, 1e-15);
+    EXPECT_NEAR(scaled.length(8.0, h), 8.0 / 11, 1e-15);
+    // In the particles' own spacings the support grows as the lattice refines: 11.6 at 16.
+    EXPECT_NEAR(fixed.length(8.0, h) / h, 8.0 * per_edge / 11, 1e-12);
+    EXPECT_DOUBLE_EQ(fixed.layer_weight(0.02, h), 0.02);
+    EXPECT_NEAR(scaled.layer_weight(0.02, h), 0.02 * 11 / per_edge, 1e-15);
+  }
+}
+
+TEST(CurvatureLengths, TheScalingNeedsAReference) {
+  Communicator comm;
+  const std::string path = std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml";
+  auto input = params::read_case_file(path);
+  const auto valid = case_valid_parameters(module_registry());
+  params::apply_overrides(input, valid, {"modules.surface_tension.reference_spacing=0"});
+  params::validate_and_fill(input, valid, {path, ISPG_SOURCE_DIR});
+  ASSERT_EQ(input.sublist("modules").sublist("surface_tension").get<std::string>("layer_curvature_scaling"), "spacing");
+  std::string message;
+  try {
+    Simulation sim(input, comm, module_registry());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("layer_curvature_scaling"), std::string::npos) << message;
+  EXPECT_NE(message.find("reference_spacing"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace ispg
