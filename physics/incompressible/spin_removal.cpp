@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 
 #include "framework/run/simulation.hpp"
-#include "physics/verification/drop_volume.hpp"
+#include "framework/run/drop_volume.hpp"
 
 namespace ispg {
 

@@ -6,7 +6,7 @@
 #include "framework/core/error.hpp"
 #include "framework/params/declare.hpp"
 #include "framework/run/simulation.hpp"
-#include "physics/verification/drop_volume.hpp"
+#include "framework/run/drop_volume.hpp"
 
 namespace ispg {
 

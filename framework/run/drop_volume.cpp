@@ -1,4 +1,4 @@
-#include "physics/verification/drop_volume.hpp"
+#include "framework/run/drop_volume.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,7 @@
 #pragma once
 // The liquid's total volume, centroid and volume radius R = (3 V / (4 pi))^(1/3), summed
-// over the owned particles of all ranks: what the drop verification modules measure about.
+// over the owned particles of all ranks: what the drop verification modules measure about,
+// and the centre the spin removal of the flow turns about (framework, not physics: both use it).
 #include "framework/core/types.hpp"
 
 namespace ispg {
