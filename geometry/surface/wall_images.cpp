@@ -83,12 +83,24 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
     const double theta = walls_[w].contact_angle;
     const double r_b = sphere ? 1.0 / lateral_curvature + q.signed_distance * cot_[w] : 0.0;
     const double R = r_b / std::sin(theta), z_c = -R * std::cos(theta);
+    // Far from the imposed angle (header): the weight of the sphere's move against the tangent's.
+    double w_sphere = 1.0;
+    if (sphere && walls_[w].sphere_blend > 0) {
+      const double norm = outward.norm();
+      const double up = outward.dot(n_w) / norm, sin_alpha = length / norm;
+      const double R_own = 1.0 / (lateral_curvature * sin_alpha);  // the point's own sphere
+      const double z_own = q.signed_distance - R_own * up;          // its centre above the wall
+      const double theta_own = std::acos(std::clamp(-z_own / R_own, -1.0, 1.0));
+      w_sphere = std::clamp(1.0 - std::abs(theta_own - theta) / walls_[w].sphere_blend, 0.0, 1.0);
+    }
     // How far an image at depth d moves radially (away from the centre when positive).
     const auto radial_move = [&](double d) {
       const double tangent = sign * 2.0 * cot_[w] * d;
       if (!sphere) return tangent;
       const double above = R * R - (d - z_c) * (d - z_c), below = R * R - (d + z_c) * (d + z_c);
-      return above > 0 && below > 0 ? std::sqrt(below) - std::sqrt(above) : tangent;
+      if (!(above > 0 && below > 0)) return tangent;
+      const double along_sphere = std::sqrt(below) - std::sqrt(above);
+      return w_sphere < 1.0 ? w_sphere * along_sphere + (1.0 - w_sphere) * tangent : along_sphere;
     };
     const double reach_along = 2.0 * std::abs(cot_[w]);  // the shear moves an image by at most this d
     // The kernel inlined (kernel_dispatch.hpp): this loop runs over every particle near the

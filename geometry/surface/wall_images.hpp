@@ -55,6 +55,22 @@
 // (tests/unit/test_wall_images.cpp, mean curvature bias within three spacings of the wall,
 // tangent against sphere): 60 degrees +6.90% / +0.94%, 90 -0.24% / -0.24% (the two
 // coincide), 120 -3.52% / -1.76%, 150 -3.44% / -3.05%.
+// Far from the imposed angle (WettingWall::sphere_blend). The sphere is the one through
+// r_b = 1 / k + d_y cot(theta): where the liquid is much steeper than theta, r_b of a point
+// well above the wall lies far outside the liquid's own contact line, and the images of the
+// particles above that sphere's top take the tangent move. On lattice caps with the images
+// at another angle (test_wall_images, the curvature within three spacings of the wall over
+// the rest's; 11 per edge) the sphere then draws the liquid towards a 30-degree contact line
+// only weakly from 90 and 60 degrees (0.937, 0.916) and the wrong way from 75 (1.031); the
+// tangent draws it at all three (0.788, 0.762, 0.740). The blend takes the angle of the
+// point's own sphere at the wall (centred on the normal's line at 1 / (k sin alpha), alpha
+// the normal's angle to the wall's) and moves the images by w sphere + (1 - w) tangent,
+// w = 1 - |theta_own - theta| / blend, at least 0. With 30 degrees: 0.802, 0.818, 0.825
+// from 90, 60, 75, and the same caps at their own angles (mean error within three spacings
+// of the wall, 60 / 90 / 120 / 150 degrees) 1.89 / 1.03 / 1.85 / 3.09% at 11 per edge against
+// 1.80 / 1.03 / 1.76 / 3.05% without, 1.43 / 0.73 / 2.18 / 3.83% at 16 against 1.14 / 0.73 /
+// 2.11 / 3.79% (blend 10: 2.09 / 1.03 / 2.04 / 3.18% at 11 per edge; 45: 1.86 / 1.03 / 1.82
+// / 3.08%, with the drive from 75 to 30 degrees down to 0.893).
 // First-layer lift (WettingWall::first_layer_lift). The walls keep particles at least half a
 // spacing off them, so in a run the first layer floats above the h/2 of a lattice: 0.57-0.60 h
 // on average in tutorial 01's caps at 8-20 ms, the next layers at 1.49-1.55 h and 2.46-2.48
@@ -91,6 +107,10 @@ struct WettingWall {
   /// The fraction of the first layer's lift the reflection plane is raised by (the
   /// header: first-layer lift); 0 reflects across the wall's own plane.
   double first_layer_lift = 0.0;
+  /// Radians; > 0: the sphere continuation gives way to the tangent one linearly as the
+  /// angle of the point's own sphere at the wall departs from contact_angle by up to this
+  /// (the header: far from the imposed angle); 0: the sphere wherever it reaches.
+  double sphere_blend = 0.0;
 };
 
 /// The colour function and its derivatives at one point.

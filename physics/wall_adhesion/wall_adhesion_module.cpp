@@ -31,6 +31,11 @@ Teuchos::ParameterList WallAdhesionModule::valid_parameters() {
              "How the images continue the liquid across a convex contact line (wall_images.hpp): tangent = the "
              "surface's tangent at the wall reflected (exact to second order), sphere = the sphere that meets the "
              "wall at its contact_angle there (exact for a drop at rest without gravity)");
+  add_real(v, "sphere_blend", 0.0, "degree",
+           "continuation: sphere gives way to the tangent linearly as the angle of a surface point's own sphere at "
+           "the wall departs from the contact_angle by up to this, so that a drop far steeper than its angle is "
+           "still drawn to spread (wall_images.hpp: far from the imposed angle); 0: the sphere wherever it reaches",
+           0.0, 90.0);
   add_real(v, "first_layer_lift", 0.0, "",
            "Raise the plane the images are reflected across by this fraction of the first particle layer's mean "
            "lift off the wall (wall_images.hpp); 0: the wall's own plane", 0.0, 1.0);
@@ -47,6 +52,7 @@ WallAdhesionModule::WallAdhesionModule(const Teuchos::ParameterList& p, Simulati
       continuation_(p.get<std::string>("continuation") == "sphere" ? ContactLineContinuation::sphere
                                                                     : ContactLineContinuation::tangent),
       first_layer_lift_(p.get<double>("first_layer_lift")),
+      sphere_blend_(p.get<double>("sphere_blend") * kPi / 180.0),
       contact_line_pressure_(p.get<double>("contact_line_pressure")) {}
 
 void WallAdhesionModule::initialise(Simulation& sim) {
@@ -66,7 +72,7 @@ std::vector<WettingWall> WallAdhesionModule::wetting_walls() const {
   for (std::size_t w = 0; w < set.size(); ++w)
     out.push_back(
         {&set.wall(w), shear_ ? set.properties(w).contact_angle_deg * kPi / 180.0 : 0.5 * kPi, continuation_,
-         first_layer_lift_});
+         first_layer_lift_, sphere_blend_});
   return out;
 }
 

@@ -70,6 +70,7 @@ class WallAdhesionModule : public Module {
   bool shear_;
   ContactLineContinuation continuation_;
   double first_layer_lift_;
+  double sphere_blend_;  ///< radians (wall_images.hpp: far from the imposed angle)
   double contact_line_pressure_;
   mutable double mean_contact_line_angle_ = 0;  ///< degrees, over the last step's contact-line particles
   mutable long contact_line_particles_ = 0;

@@ -76,6 +76,13 @@ TEST_P(CapOnWall, ImagesAtTheContactAngleKeepTheSphereDownToTheWall) {
   const Errors with = curvature_errors(cap, colour.estimate(cap.points), h);
   cap.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere}};
   const Errors sphere = curvature_errors(cap, colour.estimate(cap.points), h);
+  // Blended into the tangent over 30 degrees (wall_images.hpp: far from the imposed angle), at
+  // the cap's own angle: within half a percentage point of the sphere's error near the wall.
+  cap.points.wetting_walls = {{&pad, theta, ContactLineContinuation::sphere, 0.0, kPi / 6}};
+  const Errors blended = curvature_errors(cap, colour.estimate(cap.points), h);
+  std::printf("theta %5.1f, %d per edge: sphere blended over 30 degrees, within 3 h of the wall %.4f (bias %+.4f)\n",
+              degrees, per_edge, blended.near_wall, blended.near_bias);
+  EXPECT_LT(blended.near_wall, sphere.near_wall + 0.005);
   std::printf("theta %5.1f, %d per edge: within 3 h of the wall %.4f (bias %+.4f) with images, %.4f (%+.4f) without, "
               "%.4f (%+.4f) continued as the sphere; elsewhere %.4f (%+.4f), %.4f (%+.4f) and %.4f (%+.4f)\n",
               degrees, per_edge, with.near_wall, with.near_bias, without.near_wall, without.near_bias, sphere.near_wall,
@@ -149,13 +156,10 @@ TEST(WallImages, ALiftedLayerIsReflectedAcrossItsOwnPlane) {
 //             75->30 1.031 / 0.740   60->30 0.916 / 0.762  120->90 0.685 / 0.685
 //   shallower 90->120 1.219 / 1.211  90->150 1.282 / 1.279  120->150 1.103 / 1.096
 //             135->150 1.035 / 1.029  60->90 1.531 / 1.531
-// Not met: the sphere continuation from 75 to 30 degrees reads the wrong way (1.031), and from
-// 90 to 30 barely (0.937). Its sphere is the one through r_b = 1 / k + d cot(theta), which for
-// a point well above the wall of a cap steeper than theta lies far outside the liquid's own
-// contact line, and the images of the particles above that sphere's top fall back to the
-// tangent move. Tutorial 01 at 30 degrees stops near 89 degrees with the sphere (README: Wall
-// adhesion); with the tangent it spread on to 51 degrees by 7 ms and then burst at a
-// contact-line particle.
+// Not met with the plain sphere continuation: from 75 to 30 degrees it reads the wrong way
+// (1.031), from 90 to 30 barely (0.937) (wall_images.hpp: far from the imposed angle). Blended
+// into the tangent over 30 degrees (sphere_blend) it reads 0.555, 0.802, 0.718, 0.825, 0.818,
+// 0.685 / 1.216, 1.279, 1.098, 1.032, 1.531 and is held to the limits everywhere.
 TEST(WallImages, ImagesDrawLiquidTowardsASteeperContactLineAndAwayFromAShallowerOne) {
   const double h = 1.0 / 11;
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
@@ -167,8 +171,9 @@ TEST(WallImages, ImagesDrawLiquidTowardsASteeperContactLineAndAwayFromAShallower
                         {90, 120}, {90, 150}, {120, 150}, {135, 150}, {60, 90}};
   for (const Pair& pair : pairs) {
     LatticeCap cap = lattice_cap(pair.shape * kPi / 180, h);
-    for (const auto continuation : {ContactLineContinuation::sphere, ContactLineContinuation::tangent}) {
-      cap.points.wetting_walls = {{&pad, pair.imposed * kPi / 180, continuation}};
+    for (const int variant : {0, 1, 2}) {  // sphere, tangent, sphere blended over 30 degrees
+      const auto continuation = variant == 1 ? ContactLineContinuation::tangent : ContactLineContinuation::sphere;
+      cap.points.wetting_walls = {{&pad, pair.imposed * kPi / 180, continuation, 0.0, variant == 2 ? kPi / 6 : 0.0}};
       const SurfaceCurvature c = colour.estimate(cap.points);
       double near = 0, far = 0;
       int n_near = 0, n_far = 0;
@@ -184,10 +189,10 @@ TEST(WallImages, ImagesDrawLiquidTowardsASteeperContactLineAndAwayFromAShallower
       ASSERT_GT(n_near, 0);
       ASSERT_GT(n_far, 0);
       const double ratio = (near / n_near) / (far / n_far);
-      const bool sphere = continuation == ContactLineContinuation::sphere;
+      const char* names[] = {"sphere", "tangent", "sphere, blend 30"};
       std::printf("cap at %3.0f degrees, images at %3.0f (%s): curvature near the wall / elsewhere %.3f\n", pair.shape,
-                  pair.imposed, sphere ? "sphere" : "tangent", ratio);
-      if (sphere && pair.shape == 75 && pair.imposed == 30) continue;  // not met (above)
+                  pair.imposed, names[variant], ratio);
+      if (variant == 0 && pair.shape == 75 && pair.imposed == 30) continue;  // not met (above)
       if (pair.shape > pair.imposed)
         EXPECT_LT(ratio, 0.95) << pair.shape << " -> " << pair.imposed;
       else
