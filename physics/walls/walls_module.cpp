@@ -29,6 +29,14 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
   add_real(v, "layer_settling", 0.0, "",
            "After each move, a wall particle farther from its wall than layer_distance is moved this fraction of "
            "the excess towards it (walls_module.hpp: first layer); 0 = off", 0.0, 1.0);
+  add_choice(v, "contact_line_velocity", "tangential", {"tangential", "outflow"},
+             "Free slip at a wall particle on the free surface (a contact line): tangential = it keeps only its "
+             "velocity along the walls (velocity_update.cpp says why: a dam-break toe was ejected); outflow = it "
+             "loses only a flow into the wall, as the other wall particles, so a receding contact line can lift off");
+  add_boolean(v, "layer_settling_surface", true,
+              "layer_settling moves the wall particles on the free surface (the contact line's) too; false: only "
+              "those under the surface settle, so that a receding contact line can lift off the wall "
+              "(walls_module.hpp: first layer)");
   add_real(v, "layer_distance", 0.5, "spacing",
            "Where layer_settling puts the first layer: 0.5 for cell-centred particles, whose volumes then reach "
            "the wall", 0.0, 1.0);
@@ -41,7 +49,9 @@ WallsModule::WallsModule(const Teuchos::ParameterList& p, Simulation& sim)
       contact_entry_distance_(p.get<double>("contact_entry_distance")),
       min_distance_(p.get<double>("min_distance")),
       layer_settling_(p.get<double>("layer_settling")),
-      layer_distance_(p.get<double>("layer_distance")) {
+      layer_distance_(p.get<double>("layer_distance")),
+      settle_surface_(p.get<bool>("layer_settling_surface")),
+      contact_line_outflow_(p.get<std::string>("contact_line_velocity") == "outflow") {
   if (walls_.empty())
     throw InputError("module walls: no wall given; add a section under modules.walls.surfaces");
   auto& ps = sim.particles();
@@ -88,6 +98,7 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
     const auto& flags = ps.flags();
     for (int p = 0; p < ps.num_owned(); ++p) {
       if (!(flags[p] & kWallContact)) continue;
+      if (!settle_surface_ && (flags[p] & kFreeSurface)) continue;
       Vec3& x = ps.position()[p];
       const NearestWall near = walls_.nearest(x);
       const double excess = near.signed_distance - layer_distance_ * ps.spacing()[p];

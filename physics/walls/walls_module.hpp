@@ -38,6 +38,25 @@
 // 7.2 ms) without; 120 degrees -0.26%, +0.66%, 119.38 with, +0.51%, +0.40%, 120.30 without.
 // Without the layer curvature it did not hold the angle (60 degrees without curvature
 // averaging: 58.54 at 5.7 ms).
+//
+// Receding contact lines (contact_line_velocity, layer_settling_surface; off by default). A
+// drop dewetting its wall must lose particles from the first layer: tutorial 01 at 150
+// degrees goes from the cube's 121 base particles to a disc that holds about 36. Two things
+// held every one of them on the pad: a contact-line particle (wall and free surface) keeps
+// only its velocity along the wall (velocity_update.cpp says why), and the layer settling
+// pulls it back down. contact_line_velocity: outflow lets it keep a velocity away from the
+// wall, layer_settling_surface: false leaves it unsettled. Measured on tutorial 01 (11 per
+// edge, 8 ms; height, width, angle of the shape, particles within 0.75 spacings of the pad,
+// kinetic energy over the last eighth of the run against its peak;
+// benchmarks/results/cap-11-per-edge-receding-contact-line-36ca34f.txt):
+//   150 degrees, neither          -7.16%, +1.24%, 134.61, 121, 3.8e-2
+//               outflow only      -6.86%, +0.96%, 134.93, 121 (the settling holds them)
+//               both              -1.37%, +0.23%, 145.90,  57, 5.2e-3
+//               both + wall_rows: mirror_continuity  +2.04%, -0.35%, 153.30, 41, 1.5e-2
+//   both at 60 degrees +0.88%, +0.23%, 60.32 (KE 1.3e-3) against +0.30%, +0.56%, 59.87 (8.0e-4);
+//   at 90 degrees +1.73%, -1.38%, 91.78 against +0.71%, -0.68%, 90.80; at 120 degrees +0.69%,
+//   +0.43%, 120.51 (1.1e-3) against -0.26%, +0.66%, 119.39 (1.8e-3). Hence off by default: at
+//   90 degrees they put the cap outside the 1% limit.
 #include <Teuchos_ParameterList.hpp>
 
 #include <limits>
@@ -85,6 +104,8 @@ class WallsModule : public Module {
   /// v without its components normal to every wall face within the contact distance
   /// (contact_distance * h) of x, towards and away from it: the part along the walls.
   Vec3 tangential_part(const Vec3& x, double h, Vec3 v) const;
+  /// contact_line_velocity: outflow (a contact-line particle may leave the wall).
+  bool contact_line_leaves() const { return contact_line_outflow_; }
 
   /// The planes of every wall face nearer than `reach` to x (Wall::near_planes; replaces `planes`).
   void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const;
@@ -116,6 +137,8 @@ class WallsModule : public Module {
   mutable bool classified_ = false;  ///< false until the first classify(): no previous flags to keep
   double min_distance_;
   double layer_settling_, layer_distance_;
+  bool settle_surface_;  ///< layer_settling_surface
+  bool contact_line_outflow_;  ///< contact_line_velocity: outflow
   VectorFieldId wall_normal_;
   IntegerFieldId wall_index_;
   mutable long last_pushed_ = 0;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "physics/walls/walls_module.hpp"
@@ -41,6 +42,34 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
   EXPECT_DOUBLE_EQ(ps.position()[lifted].y(), before[lifted].y());
   EXPECT_NEAR((ps.position()[resting] - before[resting]).norm(), 0.0, 1e-15);
   EXPECT_NEAR((ps.position()[interior] - before[interior]).norm(), 0.0, 1e-15);
+}
+
+// layer_settling_surface: false (walls_module.hpp: receding contact lines): a lifted wall
+// particle on the free surface stays where it is, one under the surface still settles.
+TEST(LayerSettling, WithoutSurfaceSettlingAContactLineParticleStaysWhereItIs) {
+  Communicator comm;
+  const std::string path = std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml";
+  auto input = params::read_case_file(path);
+  const auto valid = case_valid_parameters(module_registry());
+  params::apply_overrides(input, valid, {"modules.walls.layer_settling_surface=false"});
+  params::validate_and_fill(input, valid, {path, ISPG_SOURCE_DIR});
+  Simulation sim(input, comm, module_registry());
+  auto& ps = sim.particles();
+  const WallsModule& walls = classified_walls(sim);
+  const double h = ps.spacing()[0];
+  int on_surface = -1, under_surface = -1;
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    if (!(ps.flags()[p] & kWallContact)) continue;
+    if (on_surface < 0) on_surface = p;
+    else if (under_surface < 0) under_surface = p;
+  }
+  ASSERT_GE(under_surface, 0);
+  ps.flags()[on_surface] |= kFreeSurface;
+  ps.position()[on_surface].z() = 0.7 * h;
+  ps.position()[under_surface].z() = 0.7 * h;
+  walls.keep_out(ps, {});
+  EXPECT_DOUBLE_EQ(ps.position()[on_surface].z(), 0.7 * h);
+  EXPECT_NEAR(ps.position()[under_surface].z(), 0.7 * h - 0.1 * (0.7 - 0.5) * h, 1e-12 * h);
 }
 
 }  // namespace
