@@ -32,11 +32,12 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
   add_choice(v, "contact_line_velocity", "tangential", {"tangential", "outflow"},
              "Free slip at a wall particle on the free surface (a contact line): tangential = it keeps only its "
              "velocity along the walls (velocity_update.cpp says why: a dam-break toe was ejected); outflow = it "
-             "loses only a flow into the wall, as the other wall particles, so a receding contact line can lift off");
+             "loses only a flow into the wall, as the other wall particles, so a receding contact line can lift off "
+             "(walls_module.hpp: receding contact lines)");
   add_boolean(v, "layer_settling_surface", true,
               "layer_settling moves the wall particles on the free surface (the contact line's) too; false: only "
               "those under the surface settle, so that a receding contact line can lift off the wall "
-              "(walls_module.hpp: first layer)");
+              "(walls_module.hpp: receding contact lines)");
   add_real(v, "layer_distance", 0.5, "spacing",
            "Where layer_settling puts the first layer: 0.5 for cell-centred particles, whose volumes then reach "
            "the wall", 0.0, 1.0);
