@@ -25,7 +25,8 @@ namespace {
 // walls.contact_line_velocity: outflow treats the contact line as those, so that a receding
 // one can lift off (walls_module.hpp: receding contact lines).
 Vec3 contact_line_or_inflow(const ParticleSet& ps, const WallsModule* walls, int p, const Vec3& v) {
-  if ((ps.flags()[p] & kFreeSurface) && !walls->contact_line_leaves()) return walls->tangential_part(ps.position()[p], ps.spacing()[p], v);
+  if ((ps.flags()[p] & kFreeSurface) && !walls->contact_line_leaves())
+    return walls->tangential_part(ps.position()[p], ps.spacing()[p], v);
   return walls->remove_inflow(ps.position()[p], ps.spacing()[p], v);  // every face of an edge or corner
 }
 
