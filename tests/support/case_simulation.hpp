@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "framework/params/case_file.hpp"
 #include "framework/params/validate.hpp"
@@ -14,12 +15,21 @@
 
 namespace ispg {
 
-/// `case_file` is a path relative to the source tree.
-inline std::unique_ptr<Simulation> simulation_of_case(const std::string& case_file, const Communicator& comm) {
+/// The validated parameters of a case file, with `overrides` ("key=value", as `ispg run
+/// --set`) applied; `case_file` is a path relative to the source tree.
+inline Teuchos::ParameterList case_input(const std::string& case_file, const std::vector<std::string>& overrides = {}) {
   const std::string path = std::string(ISPG_SOURCE_DIR) + "/" + case_file;
   auto input = params::read_case_file(path);
-  params::validate_and_fill(input, case_valid_parameters(module_registry()), {path, ISPG_SOURCE_DIR});
-  return std::make_unique<Simulation>(input, comm, module_registry());
+  const auto valid = case_valid_parameters(module_registry());
+  if (!overrides.empty()) params::apply_overrides(input, valid, overrides);
+  params::validate_and_fill(input, valid, {path, ISPG_SOURCE_DIR});
+  return input;
+}
+
+/// The Simulation of case_input(case_file, overrides).
+inline std::unique_ptr<Simulation> simulation_of_case(const std::string& case_file, const Communicator& comm,
+                                                      const std::vector<std::string>& overrides = {}) {
+  return std::make_unique<Simulation>(case_input(case_file, overrides), comm, module_registry());
 }
 
 /// The case's module "walls" with the particles classified (wall flags, normals), or an

@@ -42,11 +42,8 @@ TEST(CurvatureLengths, WithAReferenceTheRadiiKeepTheirLengthsAtAFinerSpacing) {
 
 TEST(CurvatureLengths, TheScalingNeedsAReference) {
   Communicator comm;
-  const std::string path = std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml";
-  auto input = params::read_case_file(path);
-  const auto valid = case_valid_parameters(module_registry());
-  params::apply_overrides(input, valid, {"modules.surface_tension.reference_spacing=0"});
-  params::validate_and_fill(input, valid, {path, ISPG_SOURCE_DIR});
+  const auto input =
+      case_input("tutorials/01_solder_cube_to_cap/case.yaml", {"modules.surface_tension.reference_spacing=0"});
   ASSERT_EQ(input.sublist("modules").sublist("surface_tension").get<std::string>("layer_curvature_scaling"), "spacing");
   std::string message;
   try {

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
 #include <vector>
 
 #include "physics/walls/walls_module.hpp"
@@ -48,12 +47,9 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
 // particle on the free surface stays where it is, one under the surface still settles.
 TEST(LayerSettling, WithoutSurfaceSettlingAContactLineParticleStaysWhereItIs) {
   Communicator comm;
-  const std::string path = std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml";
-  auto input = params::read_case_file(path);
-  const auto valid = case_valid_parameters(module_registry());
-  params::apply_overrides(input, valid, {"modules.walls.layer_settling_surface=false"});
-  params::validate_and_fill(input, valid, {path, ISPG_SOURCE_DIR});
-  Simulation sim(input, comm, module_registry());
+  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm,
+                                             {"modules.walls.layer_settling_surface=false"});
+  Simulation& sim = *simulation;
   auto& ps = sim.particles();
   const WallsModule& walls = classified_walls(sim);
   const double h = ps.spacing()[0];
