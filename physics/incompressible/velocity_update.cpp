@@ -16,28 +16,15 @@
 namespace ispg {
 
 namespace {
-// Free slip. A wall particle that is also a free-surface (Dirichlet) particle, a contact
-// line such as the toe of a surge, keeps only its velocity along the walls: its pressure
-// is the ambient one, so nothing in the pressure step holds it against the wall, and the
-// one-sided pressure gradient of its neighbours (higher pressure along the wall behind
-// it) lifts it off once it rises above them, a growing feedback that ejected the dam-break
-// toe at t ~ 0.6. Other wall particles only lose a flow into the wall (they may leave it).
-// walls.contact_line_velocity: outflow treats the contact line as those, so that a receding
-// one can lift off (walls_module.hpp: receding contact lines).
-Vec3 contact_line_or_inflow(const ParticleSet& ps, const WallsModule* walls, int p, const Vec3& v) {
-  if ((ps.flags()[p] & kFreeSurface) && !walls->contact_line_leaves())
-    return walls->tangential_part(ps.position()[p], ps.spacing()[p], v);
-  return walls->remove_inflow(ps.position()[p], ps.spacing()[p], v);  // every face of an edge or corner
-}
-
-// Applies the wall velocity condition to v of owned particle p.
+// Applies the wall velocity condition to v of owned particle p: no slip stops it; free slip
+// keeps what WallsModule::free_slip_velocity allows (why a contact line is held to the wall).
 void wall_condition(const ParticleSet& ps, const WallsModule* walls, int p, Vec3& v) {
   if (!walls || !(ps.flags()[p] & kWallContact)) return;
   if (walls->boundary_of(ps, p) == WallBoundaryCondition::no_slip) {
     v = Vec3::Zero();
     return;
   }
-  v = contact_line_or_inflow(ps, walls, p, v);
+  v = walls->free_slip_velocity(ps, p, v);
 }
 }  // namespace
 
@@ -71,7 +58,7 @@ void correct_velocity(Simulation& sim, const FlowFields& f, const ShapeFunctionT
     }
     V[I] -= dt / rho * load[I] / lumped[I];
     // What the projection leaves of a flow into the wall is removed (both conditions).
-    if (walls && (ps.flags()[I] & kWallContact)) V[I] = contact_line_or_inflow(ps, walls, I, V[I]);
+    if (walls && (ps.flags()[I] & kWallContact)) V[I] = walls->free_slip_velocity(ps, I, V[I]);
   }
   disc.update_ghosts(ps, {f.velocity_coefficient.index});
 }

@@ -155,6 +155,21 @@ Vec3 WallsModule::free_part(const Vec3& x, double reach, Vec3 n) const {
   return n;
 }
 
+// A contact-line particle (a wall particle that is also a free-surface, Dirichlet one, such
+// as the toe of a surge) keeps only its velocity along the walls: its pressure is the
+// ambient one, so nothing in the pressure step holds it against the wall, and the one-sided
+// pressure gradient of its neighbours (higher pressure along the wall behind it) lifts it
+// off once it rises above them, a growing feedback that ejected the dam-break toe at
+// t ~ 0.6. Other wall particles only lose a flow into the wall (they may leave it).
+// contact_line_velocity: outflow treats the contact line as those, so that a receding one
+// can lift off (header: receding contact lines).
+Vec3 WallsModule::free_slip_velocity(const ParticleSet& particles, int p, const Vec3& v) const {
+  const Vec3& x = particles.position()[p];
+  const double h = particles.spacing()[p];
+  if ((particles.flags()[p] & kFreeSurface) && !contact_line_outflow_) return tangential_part(x, h, v);
+  return remove_inflow(x, h, v);  // every face of an edge or corner
+}
+
 Vec3 WallsModule::tangential_part(const Vec3& x, double h, Vec3 v) const {
   std::vector<Vec3> faces;
   near_faces(x, contact_distance_ * h, faces);

@@ -106,6 +106,11 @@ class WallsModule : public Module {
   Vec3 tangential_part(const Vec3& x, double h, Vec3 v) const;
   /// contact_line_velocity: outflow (a contact-line particle may leave the wall).
   bool contact_line_leaves() const { return contact_line_outflow_; }
+  /// The velocity v of free-slip wall particle p keeps (the velocity update's wall condition):
+  /// a contact-line particle (also on the free surface) its part along the walls, unless
+  /// contact_line_velocity is outflow; any other wall particle loses only a flow into the
+  /// walls, so it may leave them (walls_module.cpp says why).
+  Vec3 free_slip_velocity(const ParticleSet& particles, int p, const Vec3& v) const;
 
   /// The planes of every wall face nearer than `reach` to x (Wall::near_planes; replaces `planes`).
   void near_planes(const Vec3& x, double reach, std::vector<WallPlane>& planes) const;
