@@ -519,6 +519,8 @@ void IncompressibleModule::classify(Simulation& sim) {
       if (wall_index[g] >= 0) flags[g] |= kWallContact;
       else flags[g] &= ~std::int64_t(kWallContact);
     }
+    // The particles above gaps of the first layer, which keep_out brings down after the move.
+    walls_->mark_layer_gaps(ps, sim.discretization().neighbours());
   }
 }
 

@@ -38,6 +38,12 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
               "layer_settling moves the wall particles on the free surface (the contact line's) too; false: only "
               "those under the surface settle, so that a receding contact line can lift off the wall "
               "(walls_module.hpp: receding contact lines)");
+  add_real(v, "layer_gap_filling", 0.0, "",
+           "After each move, a particle above a gap of the first layer (no wall particle within layer_gap_radius "
+           "along the wall) is moved this fraction of its excess over layer_distance towards the wall "
+           "(walls_module.hpp: gaps of the first layer); 0 = off", 0.0, 1.0);
+  add_real(v, "layer_gap_radius", 0.75, "spacing",
+           "layer_gap_filling: a gap is where no wall particle is nearer than this along the wall", 0.3, 1.5);
   add_real(v, "layer_distance", 0.5, "spacing",
            "Where layer_settling puts the first layer: 0.5 for cell-centred particles, whose volumes then reach "
            "the wall", 0.0, 1.0);
@@ -51,6 +57,8 @@ WallsModule::WallsModule(const Teuchos::ParameterList& p, Simulation& sim)
       min_distance_(p.get<double>("min_distance")),
       layer_settling_(p.get<double>("layer_settling")),
       layer_distance_(p.get<double>("layer_distance")),
+      layer_gap_filling_(p.get<double>("layer_gap_filling")),
+      layer_gap_radius_(p.get<double>("layer_gap_radius")),
       settle_surface_(p.get<bool>("layer_settling_surface")),
       contact_line_outflow_(p.get<std::string>("contact_line_velocity") == "outflow") {
   if (walls_.empty())
@@ -106,6 +114,17 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
       if (excess > 0) x -= layer_settling_ * excess * walls_.wall(near.index).normal(x);
     }
   }
+  if (layer_gap_filling_ > 0) {
+    // A particle above a gap of the first layer (mark_layer_gaps, before this move) comes down.
+    const auto& flags = ps.flags();
+    for (int p = 0; p < ps.num_owned(); ++p) {
+      if (!(flags[p] & kLayerGapAbove)) continue;
+      Vec3& x = ps.position()[p];
+      const NearestWall near = walls_.nearest(x);
+      const double excess = near.signed_distance - layer_distance_ * ps.spacing()[p];
+      if (excess > 0) x -= layer_gap_filling_ * excess * walls_.wall(near.index).normal(x);
+    }
+  }
   int moved = 0;
   for (int p = 0; p < ps.num_owned(); ++p) {
     Vec3& x = ps.position()[p];
@@ -128,6 +147,28 @@ int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& vel
   for (int p = 0; p < ps.num_owned(); ++p)
     min_distance_seen_ = std::min(min_distance_seen_, walls_.nearest(ps.position()[p]).signed_distance / ps.spacing()[p]);
   return moved;
+}
+
+void WallsModule::mark_layer_gaps(ParticleSet& ps, const NeighbourList& neighbours) const {
+  auto& flags = ps.flags();
+  for (int p = 0; p < ps.num_owned(); ++p) {
+    flags[p] &= ~kLayerGapAbove;
+    if (!(layer_gap_filling_ > 0) || (flags[p] & (kWallContact | kFreeSurface))) continue;
+    const Vec3& x = ps.position()[p];
+    const double h = ps.spacing()[p];
+    const NearestWall near = walls_.nearest(x);
+    if (near.signed_distance > 1.75 * h) continue;  // not the second layer
+    const Vec3 n = walls_.wall(near.index).normal(x);
+    const double radius = layer_gap_radius_ * h;
+    bool covered = false;
+    for (int k = neighbours.begin(p); k < neighbours.end(p) && !covered; ++k) {
+      const LocalIndex J = neighbours.neighbours[k];
+      if (!(flags[J] & kWallContact)) continue;
+      const Vec3 r = ps.position()[J] - x;
+      covered = (r - r.dot(n) * n).norm() < radius;  // the distance along the wall
+    }
+    if (!covered) flags[p] |= kLayerGapAbove;
+  }
 }
 
 void WallsModule::near_faces(const Vec3& x, double reach, std::vector<Vec3>& faces) const {

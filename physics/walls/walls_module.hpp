@@ -57,16 +57,32 @@
 //   at 90 degrees +1.73%, -1.38%, 91.78 against +0.71%, -0.68%, 90.80; at 120 degrees +0.69%,
 //   +0.43%, 120.51 (1.1e-3) against -0.26%, +0.66%, 119.39 (1.8e-3). Hence off by default: at
 //   90 degrees they put the cap outside the 1% limit.
+//
+// Gaps of the first layer (layer_gap_filling, off by default). A spreading drop's first
+// layer thins out: the layer moves apart along the wall with the flow, and a particle of
+// the second layer above a gap comes down into it only as far as the flow takes it. In
+// tutorial 01 at 60 degrees (11 per edge, 8 ms) the first layer filled 0.81-0.98 of a
+// lattice's sites by annulus, and its Voronoi cells held 2.2% of the drop's volume more than
+// its particles' volumes, most of the space the drop filled beyond theirs. mark_layer_gaps
+// marks each particle between contact_entry_distance and 1.75 spacings from a wall with no
+// wall particle within layer_gap_radius spacings of it along the wall (a hole of the layer
+// under it); keep_out moves a marked particle layer_gap_filling of its excess over
+// layer_distance towards the wall, so that it enters the layer and settles there.
+
 #include <Teuchos_ParameterList.hpp>
 
 #include <limits>
 #include <vector>
 
 #include "framework/modules/module.hpp"
+#include "framework/neighbours/neighbour_list.hpp"
 #include "framework/particles/particle_set.hpp"
 #include "geometry/walls/wall_set.hpp"
 
 namespace ispg {
+
+/// Set by WallsModule::mark_layer_gaps: the particle is above a gap of the first layer.
+constexpr std::int64_t kLayerGapAbove = kFirstModuleFlag;
 
 class WallsModule : public Module {
  public:
@@ -88,6 +104,11 @@ class WallsModule : public Module {
   /// of particles moved on this rank. With layer_settling > 0 the wall particles (flags of
   /// the last classify) first settle towards layer_distance (header: first layer).
   int keep_out(ParticleSet& particles, const std::vector<VectorFieldId>& velocities) const;
+  /// Sets kLayerGapAbove on the owned particles above a gap of the first layer (header: gaps
+  /// of the first layer) and clears it elsewhere; the wall flags must be those of classify
+  /// on the owned and ghost particles, `neighbours` must reach layer_gap_radius spacings.
+  /// Does nothing unless layer_gap_filling > 0.
+  void mark_layer_gaps(ParticleSet& particles, const NeighbourList& neighbours) const;
 
   /// What is left of an outward surface normal n at x once the parts pointing into the
   /// wall faces nearer than `reach` are removed (all faces of an edge or corner): a
@@ -142,6 +163,7 @@ class WallsModule : public Module {
   mutable bool classified_ = false;  ///< false until the first classify(): no previous flags to keep
   double min_distance_;
   double layer_settling_, layer_distance_;
+  double layer_gap_filling_, layer_gap_radius_;
   bool settle_surface_;  ///< layer_settling_surface
   bool contact_line_outflow_;  ///< contact_line_velocity: outflow
   VectorFieldId wall_normal_;

@@ -1,11 +1,15 @@
 // walls.layer_settling (walls_module.hpp: first layer) on tutorial 01's cube, whose case sets
 // 0.1: after keep_out a wall particle above layer_distance (0.5 spacings) has moved that
 // fraction of its excess towards the pad, along the pad's normal only; particles at h/2 and
-// particles that are not wall particles stay where they are.
+// particles that are not wall particles stay where they are. walls.layer_gap_filling (gaps of
+// the first layer): a second-layer particle whose first-layer particle below has moved aside
+// is marked and comes down; on the full lattice none is.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "framework/discretization/discretization.hpp"
 
 #include "physics/walls/walls_module.hpp"
 #include "tests/support/case_simulation.hpp"
@@ -66,6 +70,61 @@ TEST(LayerSettling, WithoutSurfaceSettlingAContactLineParticleStaysWhereItIs) {
   walls.keep_out(ps, {});
   EXPECT_DOUBLE_EQ(ps.position()[on_surface].z(), 0.7 * h);
   EXPECT_NEAR(ps.position()[under_surface].z(), 0.7 * h - 0.1 * (0.7 - 0.5) * h, 1e-12 * h);
+}
+
+// The owned particle nearest x, or -1.
+int nearest_particle(const ParticleSet& ps, const Vec3& x) {
+  int best = -1;
+  for (int p = 0; p < ps.num_owned(); ++p)
+    if (best < 0 || (ps.position()[p] - x).norm() < (ps.position()[best] - x).norm()) best = p;
+  return best;
+}
+
+int count_marked(const ParticleSet& ps) {
+  int marked = 0;
+  for (int p = 0; p < ps.num_owned(); ++p) marked += (ps.flags()[p] & kLayerGapAbove) != 0;
+  return marked;
+}
+
+TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFraction) {
+  Communicator comm;
+  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm,
+                                             {"modules.walls.layer_gap_filling=0.2"});
+  Simulation& sim = *simulation;
+  auto& ps = sim.particles();
+  const WallsModule& walls = classified_walls(sim);
+  const double h = ps.spacing()[0];
+  // The cube's middle column: the lattice's first two layers at h/2 and 3h/2.
+  const int below = nearest_particle(ps, Vec3(0, 0, 0.5 * h));
+  const int above = nearest_particle(ps, Vec3(0, 0, 1.5 * h));
+  ASSERT_NEAR(ps.position()[above].z(), 1.5 * h, 1e-12);
+  ASSERT_TRUE(ps.flags()[below] & kWallContact);
+  ASSERT_FALSE(ps.flags()[above] & kWallContact);
+  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  EXPECT_EQ(count_marked(ps), 0) << "a full first layer has no gap";
+  // Move the particle below aside by 0.8 spacings (beyond layer_gap_radius 0.75 from the
+  // column, 0.2 from its neighbour's), leaving a hole under `above` only.
+  ps.position()[below].x() += 0.8 * h;
+  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  EXPECT_EQ(count_marked(ps), 1);
+  EXPECT_TRUE(ps.flags()[above] & kLayerGapAbove);
+  const Vec3 before = ps.position()[above];
+  walls.keep_out(ps, {});
+  EXPECT_NEAR(ps.position()[above].z(), 1.5 * h - 0.2 * (1.5 - 0.5) * h, 1e-12 * h);
+  EXPECT_DOUBLE_EQ(ps.position()[above].x(), before.x());
+  EXPECT_DOUBLE_EQ(ps.position()[above].y(), before.y());
+}
+
+TEST(LayerGapFilling, OffByDefaultNothingIsMarked) {
+  Communicator comm;
+  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm);
+  Simulation& sim = *simulation;
+  auto& ps = sim.particles();
+  const WallsModule& walls = classified_walls(sim);
+  const double h = ps.spacing()[0];
+  ps.position()[nearest_particle(ps, Vec3(0, 0, 0.5 * h))].x() += 0.8 * h;
+  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  EXPECT_EQ(count_marked(ps), 0);
 }
 
 }  // namespace
