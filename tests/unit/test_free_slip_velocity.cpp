@@ -36,9 +36,12 @@ void expect_vectors_equal(const Vec3& actual, const Vec3& expected) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual[c], expected[c], 1e-15) << "component " << c;
 }
 
-TEST(FreeSlipVelocity, TangentialHoldsTheContactLineOnThePadAndLetsTheOthersLeave) {
+// The velocities a contact-line particle and a wall particle under the surface keep of
+// `away` from the pad and `into` it, under the case with `overrides`; a contact line keeps
+// `away` whole when `contact_line_leaves`, else its part along the pad.
+void expect_free_slip_rule(const std::vector<std::string>& overrides, bool contact_line_leaves) {
   Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm);
+  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm, overrides);
   Simulation& sim = *simulation;
   const WallsModule& walls = classified_walls(sim);
   auto& ps = sim.particles();
@@ -46,28 +49,19 @@ TEST(FreeSlipVelocity, TangentialHoldsTheContactLineOnThePadAndLetsTheOthersLeav
   ASSERT_GE(picked.contact_line, 0);
   ASSERT_GE(picked.under_surface, 0);
   const Vec3 away(0.3, -0.2, 0.5), into(0.3, -0.2, -0.5), along(0.3, -0.2, 0.0);
-  expect_vectors_equal(walls.free_slip_velocity(ps, picked.contact_line, away), along);
+  EXPECT_EQ(walls.contact_line_leaves(), contact_line_leaves);
+  expect_vectors_equal(walls.free_slip_velocity(ps, picked.contact_line, away), contact_line_leaves ? away : along);
   expect_vectors_equal(walls.free_slip_velocity(ps, picked.contact_line, into), along);
   expect_vectors_equal(walls.free_slip_velocity(ps, picked.under_surface, away), away);
   expect_vectors_equal(walls.free_slip_velocity(ps, picked.under_surface, into), along);
 }
 
+TEST(FreeSlipVelocity, TangentialHoldsTheContactLineOnThePadAndLetsTheOthersLeave) {
+  expect_free_slip_rule({}, false);
+}
+
 TEST(FreeSlipVelocity, OutflowLetsTheContactLineLeaveThePadButNotEnterIt) {
-  Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm,
-                                             {"modules.walls.contact_line_velocity=outflow"});
-  Simulation& sim = *simulation;
-  const WallsModule& walls = classified_walls(sim);
-  auto& ps = sim.particles();
-  const PadParticles picked = pick_pad_particles(ps);
-  ASSERT_GE(picked.contact_line, 0);
-  ASSERT_GE(picked.under_surface, 0);
-  const Vec3 away(0.3, -0.2, 0.5), into(0.3, -0.2, -0.5), along(0.3, -0.2, 0.0);
-  EXPECT_TRUE(walls.contact_line_leaves());
-  expect_vectors_equal(walls.free_slip_velocity(ps, picked.contact_line, away), away);
-  expect_vectors_equal(walls.free_slip_velocity(ps, picked.contact_line, into), along);
-  expect_vectors_equal(walls.free_slip_velocity(ps, picked.under_surface, away), away);
-  expect_vectors_equal(walls.free_slip_velocity(ps, picked.under_surface, into), along);
+  expect_free_slip_rule({"modules.walls.contact_line_velocity=outflow"}, true);
 }
 
 TEST(FreeSlipVelocity, AnUnknownContactLineVelocityIsAnInputError) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "framework/discretization/discretization.hpp"
@@ -17,17 +19,29 @@
 namespace ispg {
 namespace {
 
-TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExcessDown) {
+// Tutorial 01's cube (with `overrides`), its particles classified against the pad.
+struct CubeOnPad {
+  explicit CubeOnPad(const std::vector<std::string>& overrides = {})
+      : simulation(simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm, overrides)),
+        ps(simulation->particles()),
+        walls(classified_walls(*simulation)),
+        h(ps.spacing()[0]) {}
+  const NeighbourList& neighbours() const { return simulation->discretization().neighbours(); }
   Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm);
-  Simulation& sim = *simulation;
-  auto& ps = sim.particles();
-  const WallsModule& walls = classified_walls(sim);
-  const int n = ps.num_owned();
-  const double h = ps.spacing()[0];
+  std::unique_ptr<Simulation> simulation;
+  ParticleSet& ps;
+  const WallsModule& walls;
+  double h;
+};
+
+TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExcessDown) {
+  CubeOnPad cube;
+  auto& ps = cube.ps;
+  const WallsModule& walls = cube.walls;
+  const double h = cube.h;
   // Lift one first-layer particle to 0.7 h (still a wall particle: contact_distance 0.75).
   int lifted = -1, resting = -1, interior = -1;
-  for (int p = 0; p < n; ++p) {
+  for (int p = 0; p < ps.num_owned(); ++p) {
     const bool wall = (ps.flags()[p] & kWallContact) != 0;
     if (wall && lifted < 0) lifted = p;
     else if (wall && resting < 0) resting = p;
@@ -37,7 +51,7 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
   ASSERT_GE(resting, 0);
   ASSERT_GE(interior, 0);
   ps.position()[lifted].z() = 0.7 * h;
-  const std::vector<Vec3> before(ps.position().begin(), ps.position().begin() + n);
+  const std::vector<Vec3> before(ps.position().begin(), ps.position().begin() + ps.num_owned());
   walls.keep_out(ps, {});
   const double settled = 0.7 * h - 0.1 * (0.7 - 0.5) * h;
   EXPECT_NEAR(ps.position()[lifted].z(), settled, 1e-12 * h);
@@ -50,13 +64,10 @@ TEST(LayerSettling, AWallParticleAboveHalfASpacingMovesTheCasesFractionOfTheExce
 // layer_settling_surface: false (walls_module.hpp: receding contact lines): a lifted wall
 // particle on the free surface stays where it is, one under the surface still settles.
 TEST(LayerSettling, WithoutSurfaceSettlingAContactLineParticleStaysWhereItIs) {
-  Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm,
-                                             {"modules.walls.layer_settling_surface=false"});
-  Simulation& sim = *simulation;
-  auto& ps = sim.particles();
-  const WallsModule& walls = classified_walls(sim);
-  const double h = ps.spacing()[0];
+  CubeOnPad cube({"modules.walls.layer_settling_surface=false"});
+  auto& ps = cube.ps;
+  const WallsModule& walls = cube.walls;
+  const double h = cube.h;
   int on_surface = -1, under_surface = -1;
   for (int p = 0; p < ps.num_owned(); ++p) {
     if (!(ps.flags()[p] & kWallContact)) continue;
@@ -87,25 +98,22 @@ int count_marked(const ParticleSet& ps) {
 }
 
 TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFraction) {
-  Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm,
-                                             {"modules.walls.layer_gap_filling=0.2"});
-  Simulation& sim = *simulation;
-  auto& ps = sim.particles();
-  const WallsModule& walls = classified_walls(sim);
-  const double h = ps.spacing()[0];
+  CubeOnPad cube({"modules.walls.layer_gap_filling=0.2"});
+  auto& ps = cube.ps;
+  const WallsModule& walls = cube.walls;
+  const double h = cube.h;
   // The cube's middle column: the lattice's first two layers at h/2 and 3h/2.
   const int below = nearest_particle(ps, Vec3(0, 0, 0.5 * h));
   const int above = nearest_particle(ps, Vec3(0, 0, 1.5 * h));
   ASSERT_NEAR(ps.position()[above].z(), 1.5 * h, 1e-12);
   ASSERT_TRUE(ps.flags()[below] & kWallContact);
   ASSERT_FALSE(ps.flags()[above] & kWallContact);
-  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  walls.mark_layer_gaps(ps, cube.neighbours());
   EXPECT_EQ(count_marked(ps), 0) << "a full first layer has no gap";
   // Move the particle below aside by 0.8 spacings (beyond layer_gap_radius 0.75 from the
   // column, 0.2 from its neighbour's), leaving a hole under `above` only.
   ps.position()[below].x() += 0.8 * h;
-  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  walls.mark_layer_gaps(ps, cube.neighbours());
   EXPECT_EQ(count_marked(ps), 1);
   EXPECT_TRUE(ps.flags()[above] & kLayerGapAbove);
   const Vec3 before = ps.position()[above];
@@ -116,14 +124,12 @@ TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFrac
 }
 
 TEST(LayerGapFilling, OffByDefaultNothingIsMarked) {
-  Communicator comm;
-  const auto simulation = simulation_of_case("tutorials/01_solder_cube_to_cap/case.yaml", comm);
-  Simulation& sim = *simulation;
-  auto& ps = sim.particles();
-  const WallsModule& walls = classified_walls(sim);
-  const double h = ps.spacing()[0];
+  CubeOnPad cube;
+  auto& ps = cube.ps;
+  const WallsModule& walls = cube.walls;
+  const double h = cube.h;
   ps.position()[nearest_particle(ps, Vec3(0, 0, 0.5 * h))].x() += 0.8 * h;
-  walls.mark_layer_gaps(ps, sim.discretization().neighbours());
+  walls.mark_layer_gaps(ps, cube.neighbours());
   EXPECT_EQ(count_marked(ps), 0);
 }
 
