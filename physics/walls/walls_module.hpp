@@ -58,16 +58,32 @@
 //   +0.43%, 120.51 (1.1e-3) against -0.26%, +0.66%, 119.39 (1.8e-3). Hence off by default: at
 //   90 degrees they put the cap outside the 1% limit.
 //
-// Gaps of the first layer (layer_gap_filling, off by default). A spreading drop's first
-// layer thins out: the layer moves apart along the wall with the flow, and a particle of
-// the second layer above a gap comes down into it only as far as the flow takes it. In
+// Gaps of the first layer (layer_gap_filling, off by default; tutorial 01 sets 0.1). A
+// spreading drop's first layer thins out: the layer moves apart along the wall with the
+// flow, and a particle of the second layer above a gap comes down into it only as far as
+// the flow takes it. In
 // tutorial 01 at 60 degrees (11 per edge, 8 ms) the first layer filled 0.81-0.98 of a
-// lattice's sites by annulus, and its Voronoi cells held 2.2% of the drop's volume more than
-// its particles' volumes, most of the space the drop filled beyond theirs. mark_layer_gaps
-// marks each particle between contact_entry_distance and 1.75 spacings from a wall with no
+// lattice's sites in annuli one spacing wide (between the axis and the rim), and its
+// Voronoi cells held 2.2% of the drop's volume more than its particles' volumes (of the
+// Voronoi metric's +2.8%). mark_layer_gaps marks each particle within 1.75
+// spacings of a wall that is neither a wall particle nor on the free surface and has no
 // wall particle within layer_gap_radius spacings of it along the wall (a hole of the layer
 // under it); keep_out moves a marked particle layer_gap_filling of its excess over
 // layer_distance towards the wall, so that it enters the layer and settles there.
+// Measured with 0.1 on tutorial 01 (8 ms; height, width, angle of the shape, Voronoi volume,
+// kinetic energy over the last eighth of the run against its peak;
+// benchmarks/results/cap-layer-gap-filling-254e68f.txt):
+//   11 per edge, 60 degrees  -0.02%, +0.19%, 59.90, +1.86%, 1.4e-4 against +0.30%, +0.56%, 59.87, +2.81%, 8.0e-4
+//                 90 degrees  +0.93%, -0.90%, 91.05, +1.24%, 7.2e-4 against +0.71%, -0.68%, 90.80, +2.01%, 4.7e-4
+//   120 and 150 degrees the same figures as without (their bases do not grow, and no gap
+//   opens); 16 per edge in the file.
+// The Voronoi cells of the first layer's particles more than 1.5 spacings from the surface
+// held 0.45% of the drop's volume beyond their particles' at 60 degrees, against 1.32%
+// without (scipy on the 8 ms snapshots). At 90 degrees the cap stands higher at both
+// resolutions (16 per edge h +1.12% against +0.87%), at 60 degrees and 16 per edge the width
+// comes within 1% (+0.48% against +1.54%); summed over 60 and 90 degrees at 11 and 16 per
+// edge the height and width errors are 4.36% against 4.99%, the angle errors 1.91 degrees
+// against 2.00, and the Voronoi volume falls at each, so the tutorial takes it.
 
 #include <Teuchos_ParameterList.hpp>
 

@@ -2,8 +2,9 @@
 // 0.1: after keep_out a wall particle above layer_distance (0.5 spacings) has moved that
 // fraction of its excess towards the pad, along the pad's normal only; particles at h/2 and
 // particles that are not wall particles stay where they are. walls.layer_gap_filling (gaps of
-// the first layer): a second-layer particle whose first-layer particle below has moved aside
-// is marked and comes down; on the full lattice none is.
+// the first layer), which the case sets to 0.1 too: a second-layer particle whose
+// first-layer particle below has moved aside is marked and comes down; on the full lattice
+// none is, nor with the option at 0.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,7 +99,7 @@ int count_marked(const ParticleSet& ps) {
 }
 
 TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFraction) {
-  CubeOnPad cube({"modules.walls.layer_gap_filling=0.2"});
+  CubeOnPad cube;
   auto& ps = cube.ps;
   const WallsModule& walls = cube.walls;
   const double h = cube.h;
@@ -118,13 +119,13 @@ TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFrac
   EXPECT_TRUE(ps.flags()[above] & kLayerGapAbove);
   const Vec3 before = ps.position()[above];
   walls.keep_out(ps, {});
-  EXPECT_NEAR(ps.position()[above].z(), 1.5 * h - 0.2 * (1.5 - 0.5) * h, 1e-12 * h);
+  EXPECT_NEAR(ps.position()[above].z(), 1.5 * h - 0.1 * (1.5 - 0.5) * h, 1e-12 * h);
   EXPECT_DOUBLE_EQ(ps.position()[above].x(), before.x());
   EXPECT_DOUBLE_EQ(ps.position()[above].y(), before.y());
 }
 
-TEST(LayerGapFilling, OffByDefaultNothingIsMarked) {
-  CubeOnPad cube;
+TEST(LayerGapFilling, WithoutItNothingIsMarked) {
+  CubeOnPad cube({"modules.walls.layer_gap_filling=0"});
   auto& ps = cube.ps;
   const WallsModule& walls = cube.walls;
   const double h = cube.h;

@@ -54,6 +54,12 @@ modules:
     # the first layer 10% of its excess over h/2 towards the pad per step (walls_module.hpp:
     # first layer).
     layer_settling: 0.1
+    # The spreading drop's first layer thins out: its particles move apart along the pad and
+    # the second layer's come down into the gaps only as far as the flow takes them (at 60
+    # degrees 2.2% of the drop's volume was in the first layer's gaps). This brings a
+    # second-layer particle above a gap down into the layer, 10% of its excess per step
+    # (walls_module.hpp: gaps of the first layer, which has what it did at 11 and 16 per edge).
+    layer_gap_filling: 0.1
   incompressible:
     viscous_form: weak_stress
     # The pad exerts no torque about its normal, so the drop's angular momentum about it stays
