@@ -31,7 +31,7 @@ Teuchos::ParameterList WallsModule::valid_parameters() {
            "the excess towards it (walls_module.hpp: first layer); 0 = off", 0.0, 1.0);
   add_choice(v, "contact_line_velocity", "tangential", {"tangential", "outflow"},
              "Free slip at a wall particle on the free surface (a contact line): tangential = it keeps only its "
-             "velocity along the walls (velocity_update.cpp says why: a dam-break toe was ejected); outflow = it "
+             "velocity along the walls (walls_module.cpp, free_slip_velocity, says why: a dam-break toe was ejected); outflow = it "
              "loses only a flow into the wall, as the other wall particles, so a receding contact line can lift off "
              "(walls_module.hpp: receding contact lines)");
   add_boolean(v, "layer_settling_surface", true,

@@ -24,7 +24,7 @@
 // threshold does not flip between rows (walls_module.cpp says what that did).
 //
 // First layer (layer_settling, off by default; tutorial 01 sets 0.1). A wall particle loses
-// any velocity towards its wall (velocity_update.cpp), so it stays at the distance it
+// any velocity towards its wall (free_slip_velocity), so it stays at the distance it
 // entered the wall layer at: a particle that comes down from the second layer to fill a gap
 // of the first stops at about contact_entry_distance. In tutorial 01's caps the first
 // layer's mean distance grew from the lattice's 0.5 to 0.57-0.60 spacings (0.58 at 60
@@ -43,7 +43,7 @@
 // drop dewetting its wall must lose particles from the first layer: tutorial 01 at 150
 // degrees goes from the cube's 121 base particles to a disc that holds about 36. Two things
 // held every one of them on the pad: a contact-line particle (wall and free surface) keeps
-// only its velocity along the wall (velocity_update.cpp says why), and the layer settling
+// only its velocity along the wall (walls_module.cpp, free_slip_velocity, says why), and the layer settling
 // pulls it back down. contact_line_velocity: outflow lets it keep a velocity away from the
 // wall, layer_settling_surface: false leaves it unsettled. Measured on tutorial 01 (11 per
 // edge, 8 ms; height, width, angle of the shape, particles within 0.75 spacings of the pad,
@@ -61,11 +61,10 @@
 // Gaps of the first layer (layer_gap_filling, off by default; tutorial 01 sets 0.1). A
 // spreading drop's first layer thins out: the layer moves apart along the wall with the
 // flow, and a particle of the second layer above a gap comes down into it only as far as
-// the flow takes it. In
-// tutorial 01 at 60 degrees (11 per edge, 8 ms) the first layer filled 0.81-0.98 of a
-// lattice's sites in annuli one spacing wide (between the axis and the rim), and its
-// Voronoi cells held 2.2% of the drop's volume more than its particles' volumes (of the
-// Voronoi metric's +2.8%). mark_layer_gaps marks each particle within 1.75
+// the flow takes it. In tutorial 01 at 60 degrees (11 per edge, 8 ms) the first layer
+// filled 0.81-0.98 of a lattice's sites in annuli one spacing wide (between the axis and
+// the rim), and its Voronoi cells held 2.2% of the drop's volume more than its particles'
+// volumes (of the Voronoi metric's +2.8%). mark_layer_gaps marks each particle within 1.75
 // spacings of a wall that is neither a wall particle nor on the free surface and has no
 // wall particle within layer_gap_radius spacings of it along the wall (a hole of the layer
 // under it); keep_out moves a marked particle layer_gap_filling of its excess over
@@ -75,8 +74,8 @@
 // benchmarks/results/cap-layer-gap-filling-254e68f.txt):
 //   11 per edge, 60 degrees  -0.02%, +0.19%, 59.90, +1.86%, 1.4e-4 against +0.30%, +0.56%, 59.87, +2.81%, 8.0e-4
 //                 90 degrees  +0.93%, -0.90%, 91.05, +1.24%, 7.2e-4 against +0.71%, -0.68%, 90.80, +2.01%, 4.7e-4
-//   120 and 150 degrees the same figures as without (their bases do not grow, and no gap
-//   opens); 16 per edge in the file.
+//   120 and 150 degrees the same figures as without (their bases do not spread out);
+//   16 per edge in the file (120 degrees changes little there).
 // The Voronoi cells of the first layer's particles more than 1.5 spacings from the surface
 // held 0.45% of the drop's volume beyond their particles' at 60 degrees, against 1.32%
 // without (scipy on the 8 ms snapshots). At 90 degrees the cap stands higher at both
