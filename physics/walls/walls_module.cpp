@@ -100,29 +100,24 @@ void WallsModule::classify(ParticleSet& ps) const {
 }
 
 int WallsModule::keep_out(ParticleSet& ps, const std::vector<VectorFieldId>& velocities) const {
-  if (layer_settling_ > 0) {
+  if (layer_settling_ > 0 || layer_gap_filling_ > 0) {
     // The first layer (header): a wall particle above layer_distance is moved part of the
-    // way down along its wall's normal. The flags are those of the classification before
-    // this move.
+    // way down along its wall's normal (layer_settling), and so is a particle above a gap of
+    // the layer (layer_gap_filling; mark_layer_gaps, which never marks a wall particle). The
+    // flags are those of the classification before this move.
     const auto& flags = ps.flags();
     for (int p = 0; p < ps.num_owned(); ++p) {
-      if (!(flags[p] & kWallContact)) continue;
-      if (!settle_surface_ && (flags[p] & kFreeSurface)) continue;
+      double fraction = 0;
+      if (flags[p] & kWallContact) {
+        if (settle_surface_ || !(flags[p] & kFreeSurface)) fraction = layer_settling_;
+      } else if (flags[p] & kLayerGapAbove) {
+        fraction = layer_gap_filling_;
+      }
+      if (!(fraction > 0)) continue;
       Vec3& x = ps.position()[p];
       const NearestWall near = walls_.nearest(x);
       const double excess = near.signed_distance - layer_distance_ * ps.spacing()[p];
-      if (excess > 0) x -= layer_settling_ * excess * walls_.wall(near.index).normal(x);
-    }
-  }
-  if (layer_gap_filling_ > 0) {
-    // A particle above a gap of the first layer (mark_layer_gaps, before this move) comes down.
-    const auto& flags = ps.flags();
-    for (int p = 0; p < ps.num_owned(); ++p) {
-      if (!(flags[p] & kLayerGapAbove)) continue;
-      Vec3& x = ps.position()[p];
-      const NearestWall near = walls_.nearest(x);
-      const double excess = near.signed_distance - layer_distance_ * ps.spacing()[p];
-      if (excess > 0) x -= layer_gap_filling_ * excess * walls_.wall(near.index).normal(x);
+      if (excess > 0) x -= fraction * excess * walls_.wall(near.index).normal(x);
     }
   }
   int moved = 0;

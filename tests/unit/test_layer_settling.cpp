@@ -101,7 +101,6 @@ int count_marked(const ParticleSet& ps) {
 TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFraction) {
   CubeOnPad cube;
   auto& ps = cube.ps;
-  const WallsModule& walls = cube.walls;
   const double h = cube.h;
   // The cube's middle column: the lattice's first two layers at h/2 and 3h/2.
   const int below = nearest_particle(ps, Vec3(0, 0, 0.5 * h));
@@ -109,16 +108,16 @@ TEST(LayerGapFilling, OnlyTheParticleAboveAGapIsMarkedAndItComesDownTheCasesFrac
   ASSERT_NEAR(ps.position()[above].z(), 1.5 * h, 1e-12);
   ASSERT_TRUE(ps.flags()[below] & kWallContact);
   ASSERT_FALSE(ps.flags()[above] & kWallContact);
-  walls.mark_layer_gaps(ps, cube.neighbours());
+  cube.walls.mark_layer_gaps(ps, cube.neighbours());
   EXPECT_EQ(count_marked(ps), 0) << "a full first layer has no gap";
   // Move the particle below aside by 0.8 spacings (beyond layer_gap_radius 0.75 from the
   // column, 0.2 from its neighbour's), leaving a hole under `above` only.
   ps.position()[below].x() += 0.8 * h;
-  walls.mark_layer_gaps(ps, cube.neighbours());
+  cube.walls.mark_layer_gaps(ps, cube.neighbours());
   EXPECT_EQ(count_marked(ps), 1);
   EXPECT_TRUE(ps.flags()[above] & kLayerGapAbove);
   const Vec3 before = ps.position()[above];
-  walls.keep_out(ps, {});
+  cube.walls.keep_out(ps, {});
   EXPECT_NEAR(ps.position()[above].z(), 1.5 * h - 0.1 * (1.5 - 0.5) * h, 1e-12 * h);
   EXPECT_DOUBLE_EQ(ps.position()[above].x(), before.x());
   EXPECT_DOUBLE_EQ(ps.position()[above].y(), before.y());
