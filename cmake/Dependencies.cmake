@@ -8,6 +8,9 @@ if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "ISPG needs the MPI flavour of HDF5 (Debian: libhdf5-openmpi-dev)")
 endif()
 find_package(CGAL REQUIRED)
+# Threads within a rank for the loops that run on one rank only (framework/parallel/
+# threads.hpp); GCC's libgomp comes with the compiler.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 if(ISPG_BUILD_TESTS)

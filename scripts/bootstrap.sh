@@ -16,7 +16,8 @@ case "$mode" in
     /usr/bin/python3 tutorials/01_solder_cube_to_cap/run_tutorial.py --ispg build/bin/ispg --out build/demo
     ;;
   test)
-    ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 900
+    # ctest runs two tests at a time: one thread each (framework/parallel/threads.hpp).
+    OMP_NUM_THREADS=1 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 900
     ;;
   *)
     echo "usage: scripts/bootstrap.sh [demo|test]" >&2

@@ -6,6 +6,7 @@
 
 #include "framework/params/case_file.hpp"
 #include "framework/params/validate.hpp"
+#include "framework/parallel/threads.hpp"
 #include "framework/run/case_schema.hpp"
 #include "framework/run/run_output.hpp"
 #include "framework/run/simulation.hpp"
@@ -36,7 +37,8 @@ int run_case(const RunOptions& options, const Communicator& comm, const ModuleRe
   const long long particles = sim.global_particle_count();
   if (comm.is_root()) {
     std::cout << "ispg: case '" << sim.case_name() << "': " << particles << " particles on "
-              << comm.size() << (comm.size() == 1 ? " rank" : " ranks") << ", modules:";
+              << comm.size() << (comm.size() == 1 ? " rank" : " ranks") << " (" << threads_per_rank()
+              << (threads_per_rank() == 1 ? " thread" : " threads") << " each), modules:";
     for (const auto& m : sim.modules()) std::cout << " " << m.name;
     if (sim.modules().empty()) std::cout << " (none)";
     std::cout << std::endl;

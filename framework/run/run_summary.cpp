@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "framework/core/build_info.hpp"
+#include "framework/parallel/threads.hpp"
 #include "framework/run/simulation.hpp"
 #include "framework/run/time_loop.hpp"
 
@@ -21,6 +22,7 @@ JsonValue make_run_summary(Simulation& sim, const RunResult& result, double init
   s["git_commit"] = git_commit();
   s["particles"] = sim.global_particle_count();
   s["ranks"] = sim.comm().size();
+  s["threads_per_rank"] = threads_per_rank();
   s["steps"] = sim.step();
   s["steps_this_run"] = result.steps;
   s["simulated_time"] = sim.time();

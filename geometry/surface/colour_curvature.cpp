@@ -33,6 +33,9 @@ constexpr double kNewtonTolerance = 1e-6;
 // (benchmarks/results/compare-01_solder_cube_to_cap-322f7faa1c62-modified.txt, a build
 // whose second pass started from the first's points).
 constexpr double kSearchMargin = 0.15;
+
+// The colour's points are shared among a rank's threads in chunks of this many.
+constexpr int kPointsPerChunk = 8;
 }  // namespace
 
 ColourCurvature::ColourCurvature(ColourCurvatureSettings s) : settings_(std::move(s)) {
@@ -89,7 +92,13 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
     near.follow(y, points);
     std::vector<Colour> c(y.size());
     dispatch_kernel(*kernel_, [&](auto kernel) {
-      for (int p : points) {
+      // The points are independent (each sums into its own sample, in the same order on
+      // any number of threads, so the result does not depend on it). Dynamic chunks: a
+      // point near a wetting wall also sums its images and costs several times one away.
+      const int count = static_cast<int>(points.size());
+#pragma omp parallel for schedule(dynamic, kPointsPerChunk)
+      for (int k = 0; k < count; ++k) {
+        const int p = points[k];
         const Vec3 support = Vec3::Constant(radius[p]);
         const double r2_max = radius[p] * radius[p];
         const auto [first, last] = near.row(p);
