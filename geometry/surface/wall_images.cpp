@@ -18,6 +18,8 @@ namespace {
 constexpr int kMaxArcImages = 64;
 // An arc no longer than a spacing by more than this fraction of one is one image.
 constexpr double kArcRoundOff = 1e-9;
+// At most this many images per side of a particle's scaled cell (sphere_disc).
+constexpr int kMaxDiscImages = 8;
 
 }  // namespace
 
@@ -78,8 +80,9 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
     const Vec3 centre = q.closest_point - along / (radial ? lateral_curvature : 1.0);
     const double sign = lateral_curvature < 0 ? -1.0 : 1.0;
     // The sphere through a convex contact line (the header: sphere continuation).
-    const bool sphere =
-        radial && lateral_curvature > 0 && walls_[w].continuation == ContactLineContinuation::sphere;
+    const bool disc = walls_[w].continuation == ContactLineContinuation::sphere_disc;
+    const bool sphere = radial && lateral_curvature > 0 &&
+                        (walls_[w].continuation == ContactLineContinuation::sphere || disc);
     const double theta = walls_[w].contact_angle;
     const double r_b = sphere ? 1.0 / lateral_curvature + q.signed_distance * cot_[w] : 0.0;
     const double R = r_b / std::sin(theta), z_c = -R * std::cos(theta);
@@ -147,11 +150,35 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         // benchmarks/results/cap-11-per-edge-first-layer-and-arc-images-52e92ca.txt.)
         const double s = spacing_[j];
         const double r2 = foot.squaredNorm();
+        const double r = std::sqrt(r2);
+        if (disc && sphere && w_sphere == 1.0 && move > 0) {
+          // The section at height d (radius r_s(d)) scaled to the one at depth d (r_s(-d)):
+          // the cell of side s becomes one of side lambda s, as n x n images (the header:
+          // sphere disc). The cull: the images lie within lambda s of the scaled foot.
+          const double above = R * R - (d - z_c) * (d - z_c), below = R * R - (d + z_c) * (d + z_c);
+          if (above > 0 && below > 0) {
+            const double lambda = std::sqrt(below / above);
+            const int n = std::clamp(static_cast<int>(std::ceil(lambda - kArcRoundOff)), 1, kMaxDiscImages);
+            const double share = volume * lambda * lambda / (n * n);
+            const Vec3 e_r = r > 0 ? Vec3(foot / r) : Vec3(along);
+            const Vec3 e_t = n_w.cross(e_r);
+            const Vec3 mid = centre + lambda * foot - d * n_w;
+            const Vec3 to_mid = y - mid;
+            const double lateral_mid = (to_mid - to_mid.dot(n_w) * n_w).norm();
+            if (lateral_mid >= support + lambda * s) continue;
+            const double step = lambda * s / n;
+            volume = share;  // add_image's volume: this particle's share per image
+            for (int i_r = 0; i_r < n; ++i_r)
+              for (int i_t = 0; i_t < n; ++i_t)
+                add_image(mid + ((i_r + 0.5) * step - 0.5 * lambda * s) * e_r +
+                          ((i_t + 0.5) * step - 0.5 * lambda * s) * e_t);
+            continue;
+          }
+        }
         // The cull: away from the centre the arc reaches at most s/2 + |move| beyond the
         // radial image (its half length (s / r)(r + move) / 2 with r >= s/2).
         const double arc_beyond = beyond + 0.5 * s + std::abs(move);
         if (r2 >= 0.25 * s * s && lateral.squaredNorm() >= arc_beyond * arc_beyond) continue;
-        const double r = std::sqrt(r2);
         const double moved = r + move;
         if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
         const double r_cell = std::max(r, 0.5 * s);

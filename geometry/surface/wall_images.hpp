@@ -71,6 +71,24 @@
 // 1.80 / 1.03 / 1.76 / 3.05% without, 1.43 / 0.73 / 2.18 / 3.83% at 16 against 1.14 / 0.73 /
 // 2.11 / 3.79% (blend 10: 2.09 / 1.03 / 2.04 / 3.18% at 11 per edge; 45: 1.86 / 1.03 / 1.82
 // / 3.08%, with the drive from 75 to 30 degrees down to 0.893).
+// Sphere disc (ContactLineContinuation::sphere_disc). Below a wall the sphere of an angle
+// under 90 degrees widens (r_s(-d) > r_s(d)), and moving each particle of the section at
+// height d outwards by r_s(-d) - r_s(d) images that section as an annulus whose hole has the
+// radius of the move: on the 30-degree lattice cap, 0.73 at depth 0.2 and 1.2 at 0.3, nearly
+// under the contact line (r_b = 1.32), so a contact-line point sees a thin ring of liquid
+// behind the wall where the sphere has a whole disc. sphere_disc scales the section instead,
+// r -> r r_s(-d) / r_s(d), the particle's cell to lambda times its side as n x n images
+// (n = ceil(lambda), at most 8), the volume times lambda^2: the image of the section is the
+// whole disc (angles of 90 degrees and more: as sphere; no blend: the blend keeps sphere).
+// On the lattice caps of test_wall_images (11 per edge; curvature within three spacings of
+// the wall over the rest's, sphere / sphere_disc): at the caps' own angles 30 0.778 / 1.077,
+// 40 1.155 / 1.044, 45 1.079 / 0.989, 60 0.989 / 0.922 (bias near the wall +0.9% / -6.7%),
+// 90 and 120 the same; with images at 30 degrees on caps at 90, 75, 60, 55, 45, 40 degrees
+// 0.937 / 0.640, 1.031 / 0.615, 0.916 / 0.700, 0.909 / 0.760, 1.067 / 0.890, 1.112 / 0.904:
+// the sphere draws the liquid towards 30 degrees only down to about 50 degrees (and the wrong
+// way from 75), the disc all the way down to 40. In tutorial 01 (8 ms) the 30-degree cap came
+// to 48.8 degrees (sphere blended over 30: 56.0), but the 60-degree cap to 57.5 (sphere
+// 59.9): not the default (benchmarks/results/cap-11-per-edge-sphere-disc-*.txt).
 // First-layer lift (WettingWall::first_layer_lift). The walls keep particles at least half a
 // spacing off them, so in a run the first layer floats above the h/2 of a lattice: 0.57-0.60 h
 // on average in tutorial 01's caps at 8-20 ms, the next layers at 1.49-1.55 h and 2.46-2.48
@@ -97,6 +115,9 @@ class Wall;
 enum class ContactLineContinuation {
   tangent,  ///< r -> r + 2 d cot(theta): the surface's tangent at the wall, reflected
   sphere,   ///< r -> r + r_s(-d) - r_s(d): the sphere through the contact line at theta
+  /// r -> r r_s(-d) / r_s(d) where the sphere widens below the wall: the whole section at
+  /// depth d, not an annulus (the header: sphere disc)
+  sphere_disc,
 };
 
 /// A wall the liquid wets at a static contact angle.

@@ -201,6 +201,39 @@ TEST(WallImages, ImagesDrawLiquidTowardsASteeperContactLineAndAwayFromAShallower
   }
 }
 
+// The sphere disc (wall_images.hpp): where the sphere widens below the wall its sections are
+// imaged whole, and the images of 30 degrees draw the liquid of caps at 45 and 40 degrees
+// towards the contact line (measured 0.890 and 0.904; the sphere reads 1.067 and 1.112, the
+// wrong way, so a 30-degree drop stops near 50 degrees). From 90 degrees up the sphere does
+// not widen below the wall, and the two continuations are the same.
+TEST(WallImages, TheSphereDiscDrawsAThinCapTowardsASmallAngle) {
+  const double h = 1.0 / 11;
+  const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
+  const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 5.0 / 11});
+  const auto near_over_rest = [&](double shape, double imposed, ContactLineContinuation continuation) {
+    LatticeCap cap = lattice_cap(shape * kPi / 180, h);
+    cap.points.wetting_walls = {{&pad, imposed * kPi / 180, continuation}};
+    const SurfaceCurvature c = colour.estimate(cap.points);
+    double near = 0, far = 0;
+    int n_near = 0, n_far = 0;
+    for (std::size_t p = 0; p < cap.height.size(); ++p) {
+      (cap.height[p] < 3 * h ? near : far) += c.mean_curvature[p];
+      ++(cap.height[p] < 3 * h ? n_near : n_far);
+    }
+    return (near / n_near) / (far / n_far);
+  };
+  for (const double shape : {45.0, 40.0}) {
+    const double disc = near_over_rest(shape, 30, ContactLineContinuation::sphere_disc);
+    const double sphere = near_over_rest(shape, 30, ContactLineContinuation::sphere);
+    std::printf("cap at %.0f degrees, images at 30: near the wall / elsewhere %.3f (sphere disc), %.3f (sphere)\n",
+                shape, disc, sphere);
+    EXPECT_LT(disc, 0.95);
+  }
+  for (const double angle : {90.0, 120.0})
+    EXPECT_DOUBLE_EQ(near_over_rest(angle, angle, ContactLineContinuation::sphere_disc),
+                     near_over_rest(angle, angle, ContactLineContinuation::sphere));
+}
+
 TEST(WallImages, RefuseAnAngleOutsideTheOpenRange) {
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
   const std::vector<Vec3> x{Vec3(0, 0, 0.05)};
