@@ -53,6 +53,23 @@ WallImages::WallImages(std::vector<WettingWall> walls, const std::vector<Vec3>& 
     std::vector<int> near;
     for (std::size_t j = 0; j < liquid_.size(); ++j)
       if (distance[j] - lift_.back() < reach) near.push_back(static_cast<int>(j));
+    // sphere_ball's lattice spacing: the mean spacing of the first layer (of all the
+    // particles if none is within its own spacing of the wall).
+    double first = 0, all = 0;
+    int n_first = 0;
+    for (std::size_t j = 0; j < liquid_.size(); ++j) {
+      all += spacing_[j];
+      if (distance[j] >= 0 && distance[j] < spacing_[j]) {
+        first += spacing_[j];
+        ++n_first;
+      }
+    }
+    // The deepest the particles' images reach behind the raised plane (their cells' bottom).
+    double deepest = 0;
+    for (std::size_t j = 0; j < liquid_.size(); ++j)
+      if (distance[j] - lift_.back() < reach) deepest = std::max(deepest, distance[j] - lift_.back() + 0.5 * spacing_[j]);
+    image_depth_.push_back(deepest);
+    ball_spacing_.push_back(n_first > 0 ? first / n_first : (liquid_.empty() ? 0.0 : all / liquid_.size()));
     near_.push_back(std::move(near));
   }
 }
@@ -82,7 +99,7 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
     // The sphere through a convex contact line (the header: sphere continuation).
     const bool disc = walls_[w].continuation == ContactLineContinuation::sphere_disc;
     const bool sphere = radial && lateral_curvature > 0 &&
-                        (walls_[w].continuation == ContactLineContinuation::sphere || disc);
+                        walls_[w].continuation != ContactLineContinuation::tangent;
     const double theta = walls_[w].contact_angle;
     const double r_b = sphere ? 1.0 / lateral_curvature + q.signed_distance * cot_[w] : 0.0;
     const double R = r_b / std::sin(theta), z_c = -R * std::cos(theta);
@@ -105,6 +122,21 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
       const double along_sphere = std::sqrt(below) - std::sqrt(above);
       return w_sphere < 1.0 ? w_sphere * along_sphere + (1.0 - w_sphere) * tangent : along_sphere;
     };
+    if (sphere && walls_[w].continuation == ContactLineContinuation::sphere_ball && ball_spacing_[w] > 0) {
+      // The contact line of the point's own sphere (centred on its normal's line at
+      // 1 / (k sin alpha), as the blend's), not r_b above: the ball's size, unlike the
+      // images' move, depends on it directly, and r_b = 1 / k + d cot(theta) is the tangent
+      // extrapolation (at 90 degrees the section's own radius at the point's height).
+      const double norm = outward.norm();
+      const double up = outward.dot(n_w) / norm, sin_alpha = length / norm;
+      const double R_own = 1.0 / (lateral_curvature * sin_alpha);
+      const double z_own = q.signed_distance - R_own * up;
+      const double base2 = R_own * R_own - z_own * z_own;
+      const double r_base = base2 > 0 ? std::sqrt(base2) : r_b;
+      const double R_ball = r_base / std::sin(theta);
+      add_ball_colour(y, q, centre, R_ball, -R_ball * std::cos(theta), kernel, support, order, ball_spacing_[w],
+                      image_depth_[w], c);
+    }
     const double reach_along = 2.0 * std::abs(cot_[w]);  // the shear moves an image by at most this d
     // The kernel inlined (kernel_dispatch.hpp): this loop runs over every particle near the
     // wall for every surface point near it, at each Newton step.
@@ -226,6 +258,47 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
       }
     });
   }
+}
+
+void WallImages::add_ball_colour(const Vec3& y, const WallPointQuery& q, const Vec3& centre, double R, double z_c,
+                                 const Kernel& kernel, double support, int order, double spacing,
+                                 double below, ColourSample& c) const {
+  const Vec3& n = q.normal;
+  // The wall's own axes (the same for every point of a plane wall): the lattice does not
+  // move with the point.
+  int axis = 0;
+  n.cwiseAbs().minCoeff(&axis);
+  const Vec3 e1 = n.cross(Vec3::Unit(axis)).normalized(), e2 = n.cross(e1);
+  const Vec3 origin = q.closest_point - q.closest_point.dot(e1) * e1 - q.closest_point.dot(e2) * e2;
+  const Vec3 ball_centre = centre + z_c * n;
+  const Vec3 a = Vec3::Constant(support);
+  const double a2 = support * support, node_volume = spacing * spacing * spacing;
+  const Vec3 from_origin = y - origin;
+  const double u = from_origin.dot(e1) / spacing, v = from_origin.dot(e2) / spacing;
+  dispatch_kernel(kernel, [&](auto inline_kernel) {
+    for (int layer = static_cast<int>(std::ceil(below / spacing - 1e-9));; ++layer) {
+      const double depth = (layer + 0.5) * spacing;
+      const double vertical = q.signed_distance + depth;
+      if (vertical >= support) break;
+      const double rho = std::sqrt(a2 - vertical * vertical) / spacing;  // the support's circle, in spacings
+      for (int i = static_cast<int>(std::ceil(u - rho)); i <= static_cast<int>(std::floor(u + rho)); ++i) {
+        const double half = std::sqrt(std::max(rho * rho - (i - u) * (i - u), 0.0));
+        for (int j = static_cast<int>(std::ceil(v - half)); j <= static_cast<int>(std::floor(v + half)); ++j) {
+          const Vec3 x = origin + (i * spacing) * e1 + (j * spacing) * e2 - depth * n;
+          const double weight = std::clamp(0.5 + (R - (x - ball_centre).norm()) / spacing, 0.0, 1.0);
+          if (!(weight > 0)) continue;
+          const Vec3 r = y - x;
+          if (r.squaredNorm() >= a2) continue;
+          const KernelDerivatives kw =
+              order >= 2 ? inline_kernel.template evaluate<2>(r, a) : inline_kernel.template evaluate<1>(r, a);
+          const double volume = weight * node_volume;
+          c.value += volume * kw.value;
+          c.gradient += volume * kw.gradient;
+          if (order >= 2) c.hessian += volume * kw.hessian;
+        }
+      }
+    }
+  });
 }
 
 double WallImages::lateral_curvature(const Vec3& y, const ColourSample& c, double support) const {

@@ -89,6 +89,26 @@
 // way from 75), the disc all the way down to 40. In tutorial 01 (8 ms) the 30-degree cap came
 // to 48.8 degrees (sphere blended over 30: 56.0), but the 60-degree cap to 57.5 (sphere
 // 59.9): not the default (benchmarks/results/cap-11-per-edge-sphere-disc-*.txt).
+// Sphere ball (ContactLineContinuation::sphere_ball). The particles' images reach only as deep
+// behind the wall as the liquid stands above it, while the sphere they continue goes on: a
+// 30-degree cap is 0.36 high and a contact-line point's support reaches 0.73 behind the pad.
+// sphere_ball keeps the sphere's images and adds, below the deepest of them (the deepest
+// particle's height plus half its spacing), the sphere's ball itself as the nodes of a lattice
+// of the first layer's mean spacing (the wall's own axes, layers half a spacing apart from
+// the plane), each node's volume spacing^3 times min(1, max(0, 1/2 + (R - |x - c|) / spacing))
+// so that the ball's boundary is no staircase. The ball is the one that meets the wall at
+// theta on the contact line of the point's own sphere (centred on its normal's line at
+// 1 / (k sin alpha), as the blend's): its size matters directly, unlike the images' move, and
+// r_b = 1 / k + d cot(theta) above is only the tangent extrapolation (a lattice ball below a
+// 90-degree cap 3% too small or large reads +4.8% or -4.9% near the wall). Where the liquid is
+// as high as the support is deep (90 degrees and up on the tutorial's cube) nothing is added.
+// On the lattice caps of test_wall_images (11 per edge, near-wall bias, sphere / sphere_ball):
+// 30 degrees -5.2% / +2.2%, 35 +32.9% / +4.2%, 45 +11.1% / +5.6%, 60 +0.9% / +0.4%; at 16 per
+// edge 30 (the sphere fails: -1430%) / +3.8%, 35 +42.4% / +0.6%, 45 +14.8% / +10.1%, 60 +1.1% /
+// +0.5%. With the ball of 30 degrees on caps at 60, 55, 45, 40, 35 degrees: 0.901, 0.895,
+// 0.953, 0.968, 0.835 (the sphere: 0.916, 0.909, 1.067, 1.112, 1.133, the last three the wrong
+// way); from 75 and 90 degrees as the sphere (1.031, 0.937: the ball lies within the images'
+// depth there; sphere_blend is what draws those).
 // First-layer lift (WettingWall::first_layer_lift). The walls keep particles at least half a
 // spacing off them, so in a run the first layer floats above the h/2 of a lattice: 0.57-0.60 h
 // on average in tutorial 01's caps at 8-20 ms, the next layers at 1.49-1.55 h and 2.46-2.48
@@ -105,11 +125,11 @@
 #include <vector>
 
 #include "framework/core/types.hpp"
+#include "geometry/walls/wall.hpp"
 
 namespace ispg {
 
 class Kernel;
-class Wall;
 
 /// How the images continue the liquid across a curved contact line (the header says why).
 enum class ContactLineContinuation {
@@ -118,6 +138,9 @@ enum class ContactLineContinuation {
   /// r -> r r_s(-d) / r_s(d) where the sphere widens below the wall: the whole section at
   /// depth d, not an annulus (the header: sphere disc)
   sphere_disc,
+  /// sphere, plus the sphere's ball as lattice nodes below the deepest image (the header:
+  /// sphere ball)
+  sphere_ball,
 };
 
 /// A wall the liquid wets at a static contact angle.
@@ -175,6 +198,15 @@ class WallImages {
   const std::vector<Vec3>& liquid_;
   const std::vector<double>& volume_;
   std::vector<double> spacing_;  ///< V^(1/3) per liquid particle
+  std::vector<double> ball_spacing_;  ///< per wall, the lattice spacing of sphere_ball (the first layer's mean)
+  std::vector<double> image_depth_;   ///< per wall, how deep the particles' images reach behind it
+
+  /// sphere_ball: the colour at y of the ball of radius R centred z_c along the wall's normal
+  /// from `centre` (in the raised plane of q), sampled by lattice nodes deeper than `below`
+  /// behind the plane.
+  void add_ball_colour(const Vec3& y, const WallPointQuery& q, const Vec3& centre, double R, double z_c,
+                       const Kernel& kernel, double support, int order, double spacing, double below,
+                       ColourSample& c) const;
 };
 
 }  // namespace ispg

@@ -27,12 +27,14 @@ Teuchos::ParameterList WallAdhesionModule::valid_parameters() {
   // 120.98). Without the density relaxation neither is within 1%; at 16 per edge the
   // sphere's 60-degree cap ends at -1.82%, +1.71%, 58.26
   // (benchmarks/results/cap-16-per-edge-f367c9cfce85.txt).
-  add_choice(v, "continuation", "sphere", {"sphere", "sphere_disc", "tangent"},
+  add_choice(v, "continuation", "sphere", {"sphere", "sphere_disc", "sphere_ball", "tangent"},
              "How the images continue the liquid across a convex contact line (wall_images.hpp): tangent = the "
              "surface's tangent at the wall reflected (exact to second order), sphere = the sphere that meets the "
              "wall at its contact_angle there (exact for a drop at rest without gravity), its sections moved "
              "outwards; sphere_disc = the same sphere, each section at a height scaled to the whole section at that "
-             "depth where the sphere widens below the wall (wall_images.hpp: sphere disc)");
+             "depth where the sphere widens below the wall (wall_images.hpp: sphere disc); sphere_ball = sphere plus the "
+             "sphere's ball as lattice nodes below the deepest image, for caps thinner than the colour support "
+             "(wall_images.hpp: sphere ball)");
   add_real(v, "sphere_blend", 0.0, "degree",
            "continuation: sphere gives way to the tangent linearly as the angle of a surface point's own sphere at "
            "the wall departs from the contact_angle by up to this, so that a drop far steeper than its angle is "
@@ -53,6 +55,7 @@ namespace {
 ContactLineContinuation continuation_named(const std::string& name) {
   if (name == "sphere") return ContactLineContinuation::sphere;
   if (name == "sphere_disc") return ContactLineContinuation::sphere_disc;
+  if (name == "sphere_ball") return ContactLineContinuation::sphere_ball;
   return ContactLineContinuation::tangent;
 }
 }  // namespace

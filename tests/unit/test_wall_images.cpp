@@ -234,6 +234,48 @@ TEST(WallImages, TheSphereDiscDrawsAThinCapTowardsASmallAngle) {
                      near_over_rest(angle, angle, ContactLineContinuation::sphere));
 }
 
+// The sphere ball (wall_images.hpp): below the deepest image the sphere's ball itself, so
+// that a cap thinner than the support sees liquid behind the wall as deep as the support
+// reaches. Measured (11 per edge; near-wall bias, sphere / sphere_ball): at 35 degrees
+// +32.9% / +4.2%, 45 +11.1% / +5.6%, 60 +0.9% / +0.4%; the ball of 30 degrees draws caps at
+// 45 and 40 degrees towards the contact line (0.953, 0.968; the sphere's 1.067, 1.112 the
+// wrong way). From 90 degrees up the ball lies within the images' depth: nothing is added.
+TEST(WallImages, TheSphereBallContinuesAThinCapBelowItsImages) {
+  const double h = 1.0 / 11;
+  const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
+  const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 5.0 / 11});
+  struct Reading {
+    double near_bias, ratio;
+  };
+  const auto read = [&](double shape, double imposed, ContactLineContinuation continuation) {
+    LatticeCap cap = lattice_cap(shape * kPi / 180, h);
+    cap.points.wetting_walls = {{&pad, imposed * kPi / 180, continuation}};
+    const SurfaceCurvature c = colour.estimate(cap.points);
+    double near = 0, far = 0;
+    int n_near = 0, n_far = 0;
+    for (std::size_t p = 0; p < cap.height.size(); ++p) {
+      (cap.height[p] < 3 * h ? near : far) += c.mean_curvature[p];
+      ++(cap.height[p] < 3 * h ? n_near : n_far);
+    }
+    return Reading{near / n_near * cap.radius / 2 - 1, (near / n_near) / (far / n_far)};
+  };
+  const auto ball = ContactLineContinuation::sphere_ball, sphere = ContactLineContinuation::sphere;
+  for (const double angle : {35.0, 45.0, 60.0}) {
+    const Reading with = read(angle, angle, ball), without = read(angle, angle, sphere);
+    std::printf("cap at %.0f degrees: bias within 3 h of the wall %+.4f with the ball, %+.4f without\n", angle,
+                with.near_bias, without.near_bias);
+    EXPECT_LT(std::abs(with.near_bias), 0.06);
+    EXPECT_LT(std::abs(with.near_bias), std::abs(without.near_bias));
+  }
+  for (const double shape : {45.0, 40.0}) {
+    const double ratio = read(shape, 30, ball).ratio;
+    std::printf("cap at %.0f degrees, ball at 30: near the wall / elsewhere %.3f\n", shape, ratio);
+    EXPECT_LT(ratio, 0.98);
+  }
+  for (const double angle : {90.0, 120.0, 150.0})
+    EXPECT_DOUBLE_EQ(read(angle, angle, ball).ratio, read(angle, angle, sphere).ratio);
+}
+
 TEST(WallImages, RefuseAnAngleOutsideTheOpenRange) {
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
   const std::vector<Vec3> x{Vec3(0, 0, 0.05)};
