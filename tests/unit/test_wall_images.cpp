@@ -201,37 +201,44 @@ TEST(WallImages, ImagesDrawLiquidTowardsASteeperContactLineAndAwayFromAShallower
   }
 }
 
-// The sphere disc (wall_images.hpp): where the sphere widens below the wall its sections are
-// imaged whole, and the images of 30 degrees draw the liquid of caps at 45 and 40 degrees
-// towards the contact line (measured 0.890 and 0.904; the sphere reads 1.067 and 1.112, the
-// wrong way, so a 30-degree drop stops near 50 degrees). From 90 degrees up the sphere does
-// not widen below the wall, and the two continuations are the same.
-TEST(WallImages, TheSphereDiscDrawsAThinCapTowardsASmallAngle) {
+// A lattice cap at `shape` degrees with the images of `imposed` degrees: the bias of the mean
+// curvature within three spacings of the wall against the sphere's, and that mean over the
+// mean of the rest of the cap.
+struct NearWallReading {
+  double near_bias, ratio;
+};
+
+NearWallReading read_near_wall(double shape, double imposed, ContactLineContinuation continuation) {
   const double h = 1.0 / 11;
   const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
   const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 5.0 / 11});
-  const auto near_over_rest = [&](double shape, double imposed, ContactLineContinuation continuation) {
-    LatticeCap cap = lattice_cap(shape * kPi / 180, h);
-    cap.points.wetting_walls = {{&pad, imposed * kPi / 180, continuation}};
-    const SurfaceCurvature c = colour.estimate(cap.points);
-    double near = 0, far = 0;
-    int n_near = 0, n_far = 0;
-    for (std::size_t p = 0; p < cap.height.size(); ++p) {
-      (cap.height[p] < 3 * h ? near : far) += c.mean_curvature[p];
-      ++(cap.height[p] < 3 * h ? n_near : n_far);
-    }
-    return (near / n_near) / (far / n_far);
-  };
+  LatticeCap cap = lattice_cap(shape * kPi / 180, h);
+  cap.points.wetting_walls = {{&pad, imposed * kPi / 180, continuation}};
+  const SurfaceCurvature c = colour.estimate(cap.points);
+  double near = 0, far = 0;
+  int n_near = 0, n_far = 0;
+  for (std::size_t p = 0; p < cap.height.size(); ++p) {
+    (cap.height[p] < 3 * h ? near : far) += c.mean_curvature[p];
+    ++(cap.height[p] < 3 * h ? n_near : n_far);
+  }
+  return NearWallReading{near / n_near * cap.radius / 2 - 1, (near / n_near) / (far / n_far)};
+}
+
+// The sphere disc (wall_images.hpp): where the sphere widens below the wall its sections are
+// imaged whole, and the images of 30 degrees draw the liquid of caps at 45 and 40 degrees
+// towards the contact line (measured 0.890 and 0.904; the sphere reads 1.067 and 1.112, the
+// wrong way). From 90 degrees up the sphere does not widen below the wall, and the two
+// continuations are the same.
+TEST(WallImages, TheSphereDiscDrawsAThinCapTowardsASmallAngle) {
+  const auto disc = ContactLineContinuation::sphere_disc, sphere = ContactLineContinuation::sphere;
   for (const double shape : {45.0, 40.0}) {
-    const double disc = near_over_rest(shape, 30, ContactLineContinuation::sphere_disc);
-    const double sphere = near_over_rest(shape, 30, ContactLineContinuation::sphere);
+    const double with = read_near_wall(shape, 30, disc).ratio, without = read_near_wall(shape, 30, sphere).ratio;
     std::printf("cap at %.0f degrees, images at 30: near the wall / elsewhere %.3f (sphere disc), %.3f (sphere)\n",
-                shape, disc, sphere);
-    EXPECT_LT(disc, 0.95);
+                shape, with, without);
+    EXPECT_LT(with, 0.95);
   }
   for (const double angle : {90.0, 120.0})
-    EXPECT_DOUBLE_EQ(near_over_rest(angle, angle, ContactLineContinuation::sphere_disc),
-                     near_over_rest(angle, angle, ContactLineContinuation::sphere));
+    EXPECT_DOUBLE_EQ(read_near_wall(angle, angle, disc).ratio, read_near_wall(angle, angle, sphere).ratio);
 }
 
 // The sphere ball (wall_images.hpp): below the deepest image the sphere's ball itself, so
@@ -241,39 +248,21 @@ TEST(WallImages, TheSphereDiscDrawsAThinCapTowardsASmallAngle) {
 // 45 and 40 degrees towards the contact line (0.953, 0.968; the sphere's 1.067, 1.112 the
 // wrong way). From 90 degrees up the ball lies within the images' depth: nothing is added.
 TEST(WallImages, TheSphereBallContinuesAThinCapBelowItsImages) {
-  const double h = 1.0 / 11;
-  const PlaneWall pad("pad", Vec3::Zero(), Vec3::UnitZ());
-  const ColourCurvature colour(ColourCurvatureSettings{"wendland_c2", 8.0 / 11, 5.0 / 11});
-  struct Reading {
-    double near_bias, ratio;
-  };
-  const auto read = [&](double shape, double imposed, ContactLineContinuation continuation) {
-    LatticeCap cap = lattice_cap(shape * kPi / 180, h);
-    cap.points.wetting_walls = {{&pad, imposed * kPi / 180, continuation}};
-    const SurfaceCurvature c = colour.estimate(cap.points);
-    double near = 0, far = 0;
-    int n_near = 0, n_far = 0;
-    for (std::size_t p = 0; p < cap.height.size(); ++p) {
-      (cap.height[p] < 3 * h ? near : far) += c.mean_curvature[p];
-      ++(cap.height[p] < 3 * h ? n_near : n_far);
-    }
-    return Reading{near / n_near * cap.radius / 2 - 1, (near / n_near) / (far / n_far)};
-  };
   const auto ball = ContactLineContinuation::sphere_ball, sphere = ContactLineContinuation::sphere;
   for (const double angle : {35.0, 45.0, 60.0}) {
-    const Reading with = read(angle, angle, ball), without = read(angle, angle, sphere);
+    const NearWallReading with = read_near_wall(angle, angle, ball), without = read_near_wall(angle, angle, sphere);
     std::printf("cap at %.0f degrees: bias within 3 h of the wall %+.4f with the ball, %+.4f without\n", angle,
                 with.near_bias, without.near_bias);
     EXPECT_LT(std::abs(with.near_bias), 0.06);
     EXPECT_LT(std::abs(with.near_bias), std::abs(without.near_bias));
   }
   for (const double shape : {45.0, 40.0}) {
-    const double ratio = read(shape, 30, ball).ratio;
+    const double ratio = read_near_wall(shape, 30, ball).ratio;
     std::printf("cap at %.0f degrees, ball at 30: near the wall / elsewhere %.3f\n", shape, ratio);
     EXPECT_LT(ratio, 0.98);
   }
   for (const double angle : {90.0, 120.0, 150.0})
-    EXPECT_DOUBLE_EQ(read(angle, angle, ball).ratio, read(angle, angle, sphere).ratio);
+    EXPECT_DOUBLE_EQ(read_near_wall(angle, angle, ball).ratio, read_near_wall(angle, angle, sphere).ratio);
 }
 
 TEST(WallImages, RefuseAnAngleOutsideTheOpenRange) {
