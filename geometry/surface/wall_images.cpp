@@ -182,7 +182,6 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         // benchmarks/results/cap-11-per-edge-first-layer-and-arc-images-52e92ca.txt.)
         const double s = spacing_[j];
         const double r2 = foot.squaredNorm();
-        const double r = std::sqrt(r2);
         if (disc && sphere && w_sphere == 1.0 && move > 0) {
           // The section at height d (radius r_s(d)) scaled to the one at depth d (r_s(-d)):
           // the cell of side s becomes one of side lambda s, as n x n images (the header:
@@ -192,6 +191,7 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
             const double lambda = std::sqrt(below / above);
             const int n = std::clamp(static_cast<int>(std::ceil(lambda - kArcRoundOff)), 1, kMaxDiscImages);
             const double share = volume * lambda * lambda / (n * n);
+            const double r = std::sqrt(r2);
             const Vec3 e_r = r > 0 ? Vec3(foot / r) : Vec3(along);
             const Vec3 e_t = n_w.cross(e_r);
             const Vec3 mid = centre + lambda * foot - d * n_w;
@@ -211,6 +211,7 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         // radial image (its half length (s / r)(r + move) / 2 with r >= s/2).
         const double arc_beyond = beyond + 0.5 * s + std::abs(move);
         if (r2 >= 0.25 * s * s && lateral.squaredNorm() >= arc_beyond * arc_beyond) continue;
+        const double r = std::sqrt(r2);
         const double moved = r + move;
         if (!(r > 0) || !(moved > 0)) continue;  // an image through the centre: none
         const double r_cell = std::max(r, 0.5 * s);
