@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "framework/core/constants.hpp"
 #include "framework/core/error.hpp"
@@ -49,27 +50,29 @@ WallImages::WallImages(std::vector<WettingWall> walls, const std::vector<Vec3>& 
         }
       }
     lift_.push_back(layer_volume > 0 ? w.first_layer_lift * std::clamp(lift / layer_volume, 0.0, closest) : 0.0);
-    // The particles within reach of the raised plane.
+    // The particles within reach of the raised plane; for sphere_ball also the lattice's
+    // spacing, the mean spacing of the first layer (of all the particles if none is within
+    // its own spacing of the wall), and the deepest the images reach behind the raised
+    // plane (their cells' bottom).
+    const bool ball = w.continuation == ContactLineContinuation::sphere_ball;
     std::vector<int> near;
-    for (std::size_t j = 0; j < liquid_.size(); ++j)
-      if (distance[j] - lift_.back() < reach) near.push_back(static_cast<int>(j));
-    // sphere_ball's lattice spacing: the mean spacing of the first layer (of all the
-    // particles if none is within its own spacing of the wall).
-    double first = 0, all = 0;
+    double first = 0, all = 0, deepest = 0;
     int n_first = 0;
     for (std::size_t j = 0; j < liquid_.size(); ++j) {
+      const double above_plane = distance[j] - lift_.back();
+      if (above_plane < reach) {
+        near.push_back(static_cast<int>(j));
+        if (ball) deepest = std::max(deepest, above_plane + 0.5 * spacing_[j]);
+      }
+      if (!ball) continue;
       all += spacing_[j];
       if (distance[j] >= 0 && distance[j] < spacing_[j]) {
         first += spacing_[j];
         ++n_first;
       }
     }
-    // The deepest the particles' images reach behind the raised plane (their cells' bottom).
-    double deepest = 0;
-    for (std::size_t j = 0; j < liquid_.size(); ++j)
-      if (distance[j] - lift_.back() < reach) deepest = std::max(deepest, distance[j] - lift_.back() + 0.5 * spacing_[j]);
     image_depth_.push_back(deepest);
-    ball_spacing_.push_back(n_first > 0 ? first / n_first : (liquid_.empty() ? 0.0 : all / liquid_.size()));
+    ball_spacing_.push_back(!ball ? 0.0 : n_first > 0 ? first / n_first : (liquid_.empty() ? 0.0 : all / liquid_.size()));
     near_.push_back(std::move(near));
   }
 }
@@ -113,11 +116,17 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
       const double theta_own = std::acos(std::clamp(-z_own / R_own, -1.0, 1.0));
       w_sphere = std::clamp(1.0 - std::abs(theta_own - theta) / walls_[w].sphere_blend, 0.0, 1.0);
     }
+    // The squared radii r_s(d)^2 and r_s(-d)^2 of the sphere's sections at height d above
+    // and depth d below the wall (the header: sphere continuation); either is <= 0 where
+    // the sphere has no section there.
+    const auto section_radii_squared = [&](double d) {
+      return std::pair<double, double>{R * R - (d - z_c) * (d - z_c), R * R - (d + z_c) * (d + z_c)};
+    };
     // How far an image at depth d moves radially (away from the centre when positive).
     const auto radial_move = [&](double d) {
       const double tangent = sign * 2.0 * cot_[w] * d;
       if (!sphere) return tangent;
-      const double above = R * R - (d - z_c) * (d - z_c), below = R * R - (d + z_c) * (d + z_c);
+      const auto [above, below] = section_radii_squared(d);
       if (!(above > 0 && below > 0)) return tangent;
       const double along_sphere = std::sqrt(below) - std::sqrt(above);
       return w_sphere < 1.0 ? w_sphere * along_sphere + (1.0 - w_sphere) * tangent : along_sphere;
@@ -186,7 +195,7 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
           // The section at height d (radius r_s(d)) scaled to the one at depth d (r_s(-d)):
           // the cell of side s becomes one of side lambda s, as n x n images (the header:
           // sphere disc). The cull: the images lie within lambda s of the scaled foot.
-          const double above = R * R - (d - z_c) * (d - z_c), below = R * R - (d + z_c) * (d + z_c);
+          const auto [above, below] = section_radii_squared(d);
           if (above > 0 && below > 0) {
             const double lambda = std::sqrt(below / above);
             const int n = std::clamp(static_cast<int>(std::ceil(lambda - kArcRoundOff)), 1, kMaxDiscImages);
