@@ -162,6 +162,10 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
   add_real(v, "wall_row_offset", 1.0, "spacing",
            "delta of wall_rows: neumann_difference, the distance along the wall's normal of the inner point", 0.25,
            2.0);
+  add_real(v, "wall_row_stabilization", 0.0, "",
+           "c of the term c (phi^h(x_I) - phi_I) added to the rows of wall_rows: neumann, which vanishes for a "
+           "linear phi and damps the wall layer's checkerboard (pressure_poisson.hpp says why); 0 = the paper's rows",
+           0.0, 10.0);
   add_text(v, "prediction_solver", "prediction", "Solver section (solvers.<name>) for Eq. 16");
   add_text(v, "projection_solver", "projection", "Solver section for M V^n = P (the V^n of Eq. 31)");
   add_text(v, "pressure_solver", "pressure", "Solver section for phi (Eq. 24-26)");
@@ -236,7 +240,8 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       rotational_factor_(p.get<bool>("rotational_correction") ? p.get<double>("rotational_factor") : 0.0),
       pressure_(p.get<std::string>("pressure_solver"), p.get<bool>("moving_configuration_divergence"),
                 rotational_factor_, p.get<std::string>("pressure_prediction") == "previous",
-                p.get<std::string>("wall_rows") == "neumann_difference" ? p.get<double>("wall_row_offset") : 0.0) {
+                p.get<std::string>("wall_rows") == "neumann_difference" ? p.get<double>("wall_row_offset") : 0.0,
+                p.get<std::string>("wall_rows") == "neumann" ? p.get<double>("wall_row_stabilization") : 0.0) {
   if (smoothing_linear_exact_ && smoothing_ > 0) fields_.add_gradient_rows(sim.particles());
   const auto& s = p.sublist("free_surface");
   surface_params_.offset_threshold = s.get<double>("offset_threshold");
@@ -254,6 +259,9 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
     ghost_phi_ = sim.particles().add_scalar(
         {"ghost_phi", FieldType::Scalar, "pressure", "scratch: phi of the particle's ghost node", false, false});
   }
+  if (p.get<double>("wall_row_stabilization") > 0 && p.get<std::string>("wall_rows") != "neumann")
+    throw InputError("modules.incompressible.wall_row_stabilization works on the gradient rows of wall_rows: "
+                     "neumann; the wall_rows '" + p.get<std::string>("wall_rows") + "' have no such term");
   if (p.get<bool>("shift_projection")) {
     shift_potential_ = sim.particles().add_scalar(
         {"shift_potential", FieldType::Scalar, "length^2", "scratch: psi of the shift projection", false, false});

@@ -259,7 +259,13 @@ double PressurePoisson::row_coefficient(const ParticleSet& ps, const ShapeFuncti
     case RowKind::wall:
       if (inward_row_[p] >= 0)  // the candidate lists are the same, entry for entry
         return (inward_.value[inward_.begin(inward_row_[p]) + (k - lap.begin(p))] - lap.value[k]) / wall_row_offset_;
-      return h[p] * (*wall_normal_)[p].dot(lap.gradient[k]);
+      {
+        // The gradient form, with the term c (phi^h(x_I) - phi_I) (header) when c > 0.
+        double coefficient = h[p] * (*wall_normal_)[p].dot(lap.gradient[k]);
+        if (wall_row_stabilization_ > 0)
+          coefficient += wall_row_stabilization_ * (lap.value[k] - (lap.nodes[k] == p ? 1.0 : 0.0));
+        return coefficient;
+      }
     case RowKind::mirrored_wall: return h[p] * h[p] * mirrored_->laplacian(k);
     case RowKind::dirichlet: return table.value[e];
     case RowKind::pinned: return ps.global_id()[lap.nodes[k]] == ps.global_id()[p] ? 1.0 : 0.0;

@@ -31,6 +31,19 @@
 // 3 of 8 with the gradient form (benchmarks/dam_break_stability.py); the hydrostatic column
 // and the channel flow are unchanged (exact, and 0.195% at 20 gaps).
 //
+// The gradient form can instead keep its rows and add a term that vanishes for every
+// linear phi (wall_row_stabilization c > 0, off by default):
+//   h_I n_w . grad phi^h(x_I) + c (phi^h(x_I) - phi_I) = h_I (rho / dt) n_w . v*^h(x_I)
+// phi^h(x_I) - phi_I is the field's departure from its coefficient at the coefficient's
+// own particle: zero where phi is linear (the MLS reproduces it; quadratic too with the
+// quadratic_hessian table, which the rows use then), small for a smooth phi (so the row
+// keeps the gradient form's order), and of the order of
+// phi itself for a checkerboard, which the field smooths out. It acts on the near-null
+// vector above, like an hourglass control, and adds -c (1 - N_I(x_I)) to the row's own
+// coefficient: the sign of the difference form's own coefficient (N_I(x_I + delta h n_w)
+// - N_I(x_I)) / delta, which the opposite sign fights (tutorial 01 at 60 degrees, 11 per
+// edge, with +1: burst at step 110).
+//
 // Eq. 26 has a zero right-hand side because the paper's v* already satisfies the wall
 // condition; here v* keeps its normal component (velocity_prediction.hpp says why), and
 // the right-hand side is what v^{n+1} . n_w = 0 and Eq. 7 give (the two agree when
@@ -105,13 +118,16 @@ class PressurePoisson {
   /// wall_row_offset > 0: the wall rows take the difference form of Eq. 26 (header) over
   /// that many spacings; 0: the gradient form.
   /// rotational_factor: c of the rotational terms -c mu div v* of Eq. 25 and 27 (0 = none).
+  /// wall_row_stabilization: c of the gradient form's term c (phi^h(x_I) - phi_I) (header);
+  /// 0 = none.
   PressurePoisson(std::string solver_name, bool moving_configuration, double rotational_factor, bool incremental,
-                  double wall_row_offset = 0.0)
+                  double wall_row_offset = 0.0, double wall_row_stabilization = 0.0)
       : solver_name_(std::move(solver_name)),
         moving_configuration_(moving_configuration),
         rotational_factor_(rotational_factor),
         incremental_(incremental),
-        wall_row_offset_(wall_row_offset) {}
+        wall_row_offset_(wall_row_offset),
+        wall_row_stabilization_(wall_row_stabilization) {}
   ~PressurePoisson();
 
   /// The ghost nodes of this step (valid until the next run), or null; `scratch`: a scalar
@@ -176,6 +192,7 @@ class PressurePoisson {
   double rotational_factor_;  ///< c of the -c mu div v* terms of Eq. 25 and 27
   bool incremental_;
   double wall_row_offset_;  ///< delta of the difference form of Eq. 26, in spacings; 0: the gradient form
+  double wall_row_stabilization_;  ///< c of the gradient form's term c (phi^h(x_I) - phi_I); 0: none
   std::unique_ptr<DistributedMatrix> matrix_;
   long pattern_version_ = -1;
 };

@@ -35,3 +35,12 @@ ispg_cli_failure(ghost_nodes_with_closed_shift_projection "ghost_nodes leaves no
   run ${PROJECT_SOURCE_DIR}/tests/verification/cube_to_sphere.yaml
   --set modules.incompressible.free_surface_rows=ghost_nodes
   --set modules.incompressible.shift_projection_surface=closed --no-output --max-steps 1)
+# The gradient wall rows with the checkerboard term (pressure_poisson.hpp) keep the column
+# at rest exact: the term vanishes for the linear hydrostatic pressure.
+ispg_cli_test(hydrostatic_stabilized_wall_rows "pressure_error_l2 +[0-9.]+e-(09|1[0-9])"
+  run ${PROJECT_SOURCE_DIR}/tests/verification/hydrostatic.yaml --no-output --progress none
+  --set scene.blocks.column.spacing=0.1 --set modules.incompressible.wall_rows=neumann
+  --set modules.incompressible.wall_row_stabilization=1)
+ispg_cli_failure(wall_row_stabilization_without_gradient_rows "works on the gradient rows of wall_rows: neumann"
+  run ${PROJECT_SOURCE_DIR}/tests/verification/hydrostatic.yaml --set modules.incompressible.wall_row_stabilization=1
+  --no-output --max-steps 1)
