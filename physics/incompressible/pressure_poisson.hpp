@@ -37,12 +37,16 @@
 // phi^h(x_I) - phi_I is the field's departure from its coefficient at the coefficient's
 // own particle: zero where phi is linear (the MLS reproduces it; quadratic too with the
 // quadratic_hessian table, which the rows use then), small for a smooth phi (so the row
-// keeps the gradient form's order), and of the order of
-// phi itself for a checkerboard, which the field smooths out. It acts on the near-null
-// vector above, like an hourglass control, and adds -c (1 - N_I(x_I)) to the row's own
-// coefficient: the sign of the difference form's own coefficient (N_I(x_I + delta h n_w)
-// - N_I(x_I)) / delta, which the opposite sign fights (tutorial 01 at 60 degrees, 11 per
-// edge, with +1: burst at step 110).
+// keeps the gradient form's order), and of the order of phi itself for a checkerboard,
+// which the field smooths out. It acts on the near-null vector above, like an hourglass
+// control, and adds -c (1 - N_I(x_I)) to the row's own coefficient: the sign of the
+// difference form's own coefficient (N_I(x_I + delta h n_w) - N_I(x_I)) / delta, which the
+// opposite sign fights (tutorial 01 at 60 degrees, 11 per edge, with +1: burst at step 110).
+// Measured on tutorial 01 (benchmarks/results/wall-row-stabilization-9479549.txt): at 21
+// per edge the 60-degree cap's first layer, noisy (pressure spread 4 times the layers
+// above') and bursting at step 914, was as quiet as the layers above within 35 steps of a
+// restart with c = 1 (0.3 did not do it); at 11 per edge c = 1 stood the 90-degree cap up
+// (h +1.67%), 0.3 kept the caps within 1%. Off by default for that.
 //
 // Eq. 26 has a zero right-hand side because the paper's v* already satisfies the wall
 // condition; here v* keeps its normal component (velocity_prediction.hpp says why), and
