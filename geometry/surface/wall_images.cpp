@@ -122,11 +122,12 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
     const auto section_radii_squared = [&](double d) {
       return std::pair<double, double>{R * R - (d - z_c) * (d - z_c), R * R - (d + z_c) * (d + z_c)};
     };
-    // How far an image at depth d moves radially (away from the centre when positive).
-    const auto radial_move = [&](double d) {
+    // How far an image at depth d moves radially (away from the centre when positive);
+    // radii: section_radii_squared(d), worked out once per particle for this and the disc.
+    const auto radial_move = [&](double d, const std::pair<double, double>& radii) {
       const double tangent = sign * 2.0 * cot_[w] * d;
       if (!sphere) return tangent;
-      const auto [above, below] = section_radii_squared(d);
+      const auto [above, below] = radii;
       if (!(above > 0 && below > 0)) return tangent;
       const double along_sphere = std::sqrt(below) - std::sqrt(above);
       return w_sphere < 1.0 ? w_sphere * along_sphere + (1.0 - w_sphere) * tangent : along_sphere;
@@ -157,7 +158,8 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
         // plane, y is q.signed_distance in front of it; along the wall the image is within
         // |move| (radial) or 2 d |cot| (shear) of the particle.
         if (d + q.signed_distance >= support) continue;
-        const double move = radial ? radial_move(d) : 0.0;
+        const std::pair<double, double> radii = sphere ? section_radii_squared(d) : std::pair<double, double>{};
+        const double move = radial ? radial_move(d, radii) : 0.0;
         const Vec3 offset = y - liquid_[j];
         const Vec3 lateral = offset - offset.dot(n_w) * n_w;
         const double beyond = support + (radial ? std::abs(move) : reach_along * d);
@@ -195,7 +197,7 @@ void WallImages::add_colour(const Vec3& y, const Vec3& outward, double lateral_c
           // The section at height d (radius r_s(d)) scaled to the one at depth d (r_s(-d)):
           // the cell of side s becomes one of side lambda s, as n x n images (the header:
           // sphere disc). The cull: the images lie within lambda s of the scaled foot.
-          const auto [above, below] = section_radii_squared(d);
+          const auto [above, below] = radii;
           if (above > 0 && below > 0) {
             const double lambda = std::sqrt(below / above);
             const int n = std::clamp(static_cast<int>(std::ceil(lambda - kArcRoundOff)), 1, kMaxDiscImages);

@@ -241,7 +241,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       pressure_(p.get<std::string>("pressure_solver"), p.get<bool>("moving_configuration_divergence"),
                 rotational_factor_, p.get<std::string>("pressure_prediction") == "previous",
                 p.get<std::string>("wall_rows") == "neumann_difference" ? p.get<double>("wall_row_offset") : 0.0,
-                p.get<std::string>("wall_rows") == "neumann" ? p.get<double>("wall_row_stabilization") : 0.0) {
+                p.get<double>("wall_row_stabilization")) {  // other wall rows with c > 0: InputError below
   if (smoothing_linear_exact_ && smoothing_ > 0) fields_.add_gradient_rows(sim.particles());
   const auto& s = p.sublist("free_surface");
   surface_params_.offset_threshold = s.get<double>("offset_threshold");
