@@ -10,6 +10,7 @@ within two spacings). A shape that is not the cap shows as depths that change wi
 band; a curvature estimator that does not see it, as kappa R / 2 that does not.
 
 usage: /usr/bin/python3 benchmarks/cap_surface_layer.py OUTPUT_DIR ANGLE [--per-edge 11] [--band 20]
+       [--snapshot FILE] (a particle snapshot other than the folder's last)
 """
 import argparse
 import glob
@@ -34,9 +35,11 @@ def main():
     parser.add_argument("--per-edge", type=int, default=11, help="particles per edge of the unit cube")
     parser.add_argument("--band", type=float, default=20.0, help="width of the polar-angle bands, degrees")
     parser.add_argument("--surface-tension", type=float, default=4.985e-6)
+    parser.add_argument("--snapshot", help="a particle snapshot (particles/step_*.h5) instead of the folder's last")
     args = parser.parse_args()
 
-    snapshots = sorted(glob.glob(os.path.join(args.output, "particles", "step_*.h5")))
+    snapshots = [args.snapshot] if args.snapshot else sorted(
+        glob.glob(os.path.join(args.output, "particles", "step_*.h5")))
     if not snapshots:
         sys.exit("no particles/step_*.h5 in " + args.output)
     fields = h5py.File(snapshots[-1], "r")["fields"]

@@ -15,14 +15,33 @@
 // it is at the reference. Its neighbourhood stays in the particles' own spacing either way.
 // What each choice did on tutorial 01 at 16 per edge:
 // benchmarks/results/cap-16-per-edge-reference-spacing-aa03667.txt.
+//
+// Between the two (`radius_scaling: square_root`, with a reference): the radii count spacings of
+// sqrt(h * reference_spacing), so they shrink as sqrt(h) and hold a growing number of spacings,
+// 1 / sqrt(h): the support goes to zero while it samples ever more particles, which is what a
+// kernel estimate needs to converge to the surface's own curvature. Why not fixed lengths all the
+// way: the estimator then cannot see a mode much shorter than its support at any resolution, and
+// such a mode has no capillary pressure. Measured on tutorial 01 at 21 per edge, 90 degrees (the
+// case's fixed lengths, support 15.3 of its spacings): at t = 3.0-3.9 ms the surface particles stood
+// under the cap's sphere in bands about 30 degrees of polar angle apart, their depths ranging over
+// 0.7-0.8 spacings (0.25 at 11 per edge) while the estimator read the bands' curvature within 4%,
+// and the run burst at step 2157 under such a band; restarted at step 2100 with the radii in its
+// own spacings the range fell to 0.28 spacings by step 2363 and the run went on
+// (benchmarks/results/cap-21-per-edge-90-radii-e956c36.txt).
+#include <cmath>
+
 namespace ispg {
 
 struct CurvatureLengths {
   double reference_spacing = 0.0;   ///< a length; 0 = the particles' own spacing
   bool layer_weight_scaled = false;  ///< layer_curvature_scaling: spacing (needs a reference)
+  bool square_root = false;          ///< radius_scaling: square_root (needs a reference)
 
   /// The spacing the radii are counted in at particle spacing h.
-  double unit(double h) const { return reference_spacing > 0 ? reference_spacing : h; }
+  double unit(double h) const {
+    if (!(reference_spacing > 0)) return h;
+    return square_root ? std::sqrt(h * reference_spacing) : reference_spacing;
+  }
   /// A radius of `spacings` spacings, as a length.
   double length(double spacings, double h) const { return spacings * unit(h); }
   /// The layer term's weight at spacing h for the option's value `weight`.

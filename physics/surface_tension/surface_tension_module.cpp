@@ -63,6 +63,10 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
            "lattice refines; a length keeps every radius a fixed length (a finer lattice samples the same "
            "smoothing more densely; physics/surface_tension/curvature_lengths.hpp)",
            0.0);
+  add_choice(v, "radius_scaling", "length", {"length", "square_root"},
+             "With reference_spacing: length = every radius keeps its length at any spacing; square_root = the "
+             "radii count spacings of sqrt(h * reference_spacing), shrinking as sqrt(h) while holding more "
+             "spacings (needs reference_spacing > 0; curvature_lengths.hpp says why)");
   add_choice(v, "layer_curvature_scaling", "constant", {"constant", "spacing"},
              "layer_curvature's weight: constant = as given at every spacing; spacing = it goes with h / "
              "reference_spacing, so that its pressure on a bump of a given fraction of a spacing stays what it is "
@@ -80,7 +84,8 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
       diffusion_correction_(p.get<bool>("diffusion_correction")),
       diffusion_low_pass_(p.get<std::string>("diffusion_correction_form") == "low_pass"),
       layer_curvature_(p.get<double>("layer_curvature")),
-      lengths_{p.get<double>("reference_spacing"), p.get<std::string>("layer_curvature_scaling") == "spacing"},
+      lengths_{p.get<double>("reference_spacing"), p.get<std::string>("layer_curvature_scaling") == "spacing",
+               p.get<std::string>("radius_scaling") == "square_root"},
       fields_(FlowFields::add_to(sim.particles())) {
   if (!colour_ && (diffusion_correction_ || layer_curvature_ > 0))
     throw InputError(std::string("modules.surface_tension: ") +
@@ -90,6 +95,9 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
     throw InputError("modules.surface_tension: layer_curvature_scaling: spacing scales the weight by h / "
                      "reference_spacing; set reference_spacing (a length, e.g. the spacing the weight was chosen at) "
                      "or use layer_curvature_scaling: constant");
+  if (lengths_.square_root && !(lengths_.reference_spacing > 0))
+    throw InputError("modules.surface_tension: radius_scaling: square_root counts the radii in spacings of "
+                     "sqrt(h * reference_spacing); set reference_spacing (a length) or use radius_scaling: length");
   if (colour_ && diffusion_correction_ && !(averaging_radius_ > 0))
     throw InputError("modules.surface_tension: diffusion_correction takes its surface Laplacian from a second "
                      "average, so it needs averaging_radius > 0; set diffusion_correction: false to use no averaging");

@@ -1,10 +1,12 @@
 // The surface tension's radii and layer weight at a spacing (curvature_lengths.hpp): with no
 // reference they are counted in the particles' own spacing; with a reference spacing they keep
 // their lengths at any spacing, and the layer weight goes with h / reference only when
-// layer_curvature_scaling asks for it. Tutorial 01 sets both at 11 per edge; the module refuses
-// the scaling without a reference.
+// layer_curvature_scaling asks for it; with radius_scaling: square_root they shrink as sqrt(h).
+// Tutorial 01 sets a reference and the weight's scaling at 11 per edge; the module refuses either
+// scaling without a reference.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "framework/core/error.hpp"
@@ -38,6 +40,40 @@ TEST(CurvatureLengths, WithAReferenceTheRadiiKeepTheirLengthsAtAFinerSpacing) {
     EXPECT_DOUBLE_EQ(fixed.layer_weight(0.02, h), 0.02);
     EXPECT_NEAR(scaled.layer_weight(0.02, h), 0.02 * 11 / per_edge, 1e-15);
   }
+}
+
+TEST(CurvatureLengths, WithSquareRootScalingTheRadiiShrinkAsTheRootOfTheSpacing) {
+  const double reference = 1.0 / 11;
+  const CurvatureLengths root{reference, false, true};
+  // At the reference spacing the lengths are the reference's.
+  EXPECT_NEAR(root.length(8.0, reference), 8.0 * reference, 1e-15);
+  for (const double per_edge : {16.0, 21.0, 44.0}) {
+    const double h = 1.0 / per_edge;
+    // The support is 8 sqrt(h / reference) reference spacings long: 8 / 11 sqrt(11 / 21) mm at 21.
+    EXPECT_NEAR(root.length(8.0, h), 8.0 / 11 * std::sqrt(11 / per_edge), 1e-15);
+    // It shrinks, but counts more of the particles' own spacings: 8 sqrt(reference / h).
+    EXPECT_LT(root.length(8.0, h), 8.0 * reference);
+    EXPECT_NEAR(root.length(8.0, h) / h, 8.0 * std::sqrt(per_edge / 11), 1e-12);
+    EXPECT_DOUBLE_EQ(root.layer_weight(0.02, h), 0.02);
+  }
+  // Four times finer: half the length, twice the spacings.
+  EXPECT_NEAR(root.length(8.0, reference / 4), 4.0 * reference, 1e-15);
+}
+
+TEST(CurvatureLengths, SquareRootScalingNeedsAReference) {
+  Communicator comm;
+  const auto input = case_input("tutorials/01_solder_cube_to_cap/case.yaml",
+                                {"modules.surface_tension.reference_spacing=0",
+                                 "modules.surface_tension.layer_curvature_scaling=constant",
+                                 "modules.surface_tension.radius_scaling=square_root"});
+  std::string message;
+  try {
+    Simulation sim(input, comm, module_registry());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("radius_scaling"), std::string::npos) << message;
+  EXPECT_NE(message.find("reference_spacing"), std::string::npos) << message;
 }
 
 TEST(CurvatureLengths, TheScalingNeedsAReference) {
