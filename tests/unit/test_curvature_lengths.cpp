@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "framework/core/error.hpp"
 #include "physics/surface_tension/curvature_lengths.hpp"
@@ -60,33 +61,30 @@ TEST(CurvatureLengths, WithSquareRootScalingTheRadiiShrinkAsTheRootOfTheSpacing)
   EXPECT_NEAR(root.length(8.0, reference / 4), 4.0 * reference, 1e-15);
 }
 
-TEST(CurvatureLengths, SquareRootScalingNeedsAReference) {
+// The InputError's message when tutorial 01 is set up with these overrides ("" if none).
+std::string setup_error(const std::vector<std::string>& overrides) {
   Communicator comm;
-  const auto input = case_input("tutorials/01_solder_cube_to_cap/case.yaml",
-                                {"modules.surface_tension.reference_spacing=0",
-                                 "modules.surface_tension.layer_curvature_scaling=constant",
-                                 "modules.surface_tension.radius_scaling=square_root"});
-  std::string message;
   try {
-    Simulation sim(input, comm, module_registry());
+    Simulation sim(case_input("tutorials/01_solder_cube_to_cap/case.yaml", overrides), comm, module_registry());
   } catch (const InputError& e) {
-    message = e.what();
+    return e.what();
   }
+  return "";
+}
+
+TEST(CurvatureLengths, SquareRootScalingNeedsAReference) {
+  const std::string message = setup_error({"modules.surface_tension.reference_spacing=0",
+                                           "modules.surface_tension.layer_curvature_scaling=constant",
+                                           "modules.surface_tension.radius_scaling=square_root"});
   EXPECT_NE(message.find("radius_scaling"), std::string::npos) << message;
   EXPECT_NE(message.find("reference_spacing"), std::string::npos) << message;
 }
 
 TEST(CurvatureLengths, TheScalingNeedsAReference) {
-  Communicator comm;
   const auto input =
       case_input("tutorials/01_solder_cube_to_cap/case.yaml", {"modules.surface_tension.reference_spacing=0"});
   ASSERT_EQ(input.sublist("modules").sublist("surface_tension").get<std::string>("layer_curvature_scaling"), "spacing");
-  std::string message;
-  try {
-    Simulation sim(input, comm, module_registry());
-  } catch (const InputError& e) {
-    message = e.what();
-  }
+  const std::string message = setup_error({"modules.surface_tension.reference_spacing=0"});
   EXPECT_NE(message.find("layer_curvature_scaling"), std::string::npos) << message;
   EXPECT_NE(message.find("reference_spacing"), std::string::npos) << message;
 }
