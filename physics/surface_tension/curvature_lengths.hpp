@@ -24,9 +24,10 @@
 // such a mode has no capillary pressure. Measured on tutorial 01 at 21 per edge, 90 degrees (the
 // case's fixed lengths, support 15.3 of its spacings): at t = 3.0-3.9 ms the surface particles stood
 // under the cap's sphere in bands about 30 degrees of polar angle apart, their depths ranging over
-// 0.7-0.8 spacings (0.25 at 11 per edge) while the estimator read the bands' curvature within 4%,
-// and the run burst at step 2157 under such a band; restarted at step 2100 with the radii in its
-// own spacings the range fell to 0.28 spacings by step 2363 and the run went on
+// 0.7-0.95 spacings (0.25 at 11 per edge) while the estimator read the bands' curvature within 4%,
+// and the run burst at step 2157 at a particle under the surface; restarted at step 2100 with the
+// radii in its own spacings the range fell to 0.28 spacings by step 2363 and the run went on
+// (through two speed spikes that decayed)
 // (benchmarks/results/cap-21-per-edge-90-radii-e956c36.txt).
 #include <cmath>
 
