@@ -17,7 +17,7 @@
 // benchmarks/results/cap-16-per-edge-reference-spacing-aa03667.txt.
 //
 // Between the two (`radius_scaling: square_root`, with a reference): the radii count spacings of
-// sqrt(h * reference_spacing), so they shrink as sqrt(h) and hold a growing number of spacings,
+// sqrt(h * reference_spacing), so they shrink as sqrt(h) and hold a number of spacings growing as
 // 1 / sqrt(h): the support goes to zero while it samples ever more particles, which is what a
 // kernel estimate needs to converge to the surface's own curvature. Why not fixed lengths all the
 // way: the estimator then cannot see a mode much shorter than its support at any resolution, and
@@ -27,8 +27,10 @@
 // 0.7-0.95 spacings (0.25 at 11 per edge) while the estimator read the bands' curvature within 4%,
 // and the run burst at step 2157 at a particle under the surface; restarted at step 2100 with the
 // radii in its own spacings the range fell to 0.28 spacings by step 2363 and the run went on
-// (through two speed spikes that decayed)
-// (benchmarks/results/cap-21-per-edge-90-radii-e956c36.txt).
+// (through two speed spikes that decayed); with square_root it burst at step 2209 in the first
+// layer on the pad, the wall rows' burst of pressure_poisson.hpp
+// (benchmarks/results/cap-21-per-edge-90-radii-e956c36.txt). Off by default (length): which
+// radii a resolution study takes is still being measured.
 #include <cmath>
 
 namespace ispg {
