@@ -37,6 +37,11 @@ class Module {
   virtual double max_time_step(const Simulation& /*sim*/) const {
     return std::numeric_limits<double>::infinity();
   }
+  /// The fastest motion this module's physics drives at the particle scale (surface
+  /// tension: the phase speed of the shortest capillary wave the particles resolve); 0 if
+  /// it states none. A particle much faster than the largest such speed is not physics:
+  /// the time loop stops the run (stability.max_speed_ratio).
+  virtual double particle_speed_scale(const Simulation& /*sim*/) const { return 0.0; }
   /// True when this module considers its part of the problem at rest / converged. The
   /// run stops early when time.stop_at_steady_state is set and every module says so.
   virtual bool at_steady_state(const Simulation& /*sim*/) const { return true; }

@@ -105,6 +105,14 @@ Teuchos::ParameterList framework_valid_parameters() {
   auto& s = add_section(v, "stability", "Detection of numerical blow-up");
   add_integer(s, "check_every", 1, "Steps between NaN/Inf checks of positions, velocities and pressure", 1);
   add_real(s, "max_speed", 1e30, "length/time", "A particle faster than this stops the run as unstable", 0.0);
+  add_real(s, "max_speed_ratio", 1.0, "",
+           "The largest particle speed, over the fastest motion the modules' physics drives at the particle scale "
+           "(surface tension: the shortest capillary wave's phase speed), above which a step is fast; 0 = no check",
+           0.0);
+  add_integer(s, "max_fast_steps", 10,
+              "Consecutive fast steps (max_speed_ratio) that stop the run as unstable, the state before them saved "
+              "(fast_motion_watch.hpp says why not one)",
+              0);
   add_real(s, "max_courant", 2.0, "",
            "A particle whose speed after a step times that step is more than this many spacings stops the run as "
            "unstable, the state before the step saved (time_loop.cpp says why); 0 = no check",

@@ -13,6 +13,7 @@
 #include "framework/discretization/discretization.hpp"
 #include "framework/output/checkpoint.hpp"
 #include "framework/output/finite_field_check.hpp"
+#include "framework/run/fast_motion_watch.hpp"
 #include "framework/run/progress.hpp"
 #include "framework/run/run_output.hpp"
 #include "framework/run/run_summary.hpp"
@@ -93,6 +94,7 @@ RunResult TimeLoop::run() {
   const int check_every = stab.get<int>("check_every");
   const double max_speed = stab.get<double>("max_speed");
   const double max_courant = stab.get<double>("max_courant");
+  FastMotionWatch fast_motion(stab.get<double>("max_speed_ratio"), stab.get<int>("max_fast_steps"));
   const std::string progress_mode = options_.progress.empty() ? out.get<std::string>("progress") : options_.progress;
   ProgressReporter progress(parse_progress_mode(progress_mode, comm.is_root()), end_time, max_steps,
                             out.get<double>("log_interval"), std::cout);
@@ -193,6 +195,7 @@ RunResult TimeLoop::run() {
       if (sim_.step_ % check_every == 0) {
         check_finite_fields(sim_.particles_, sim_.step_, comm);
         check_speed(sim_.particles_, max_speed, max_courant, dt, sim_.step_, comm);
+        fast_motion.observe(sim_.particles_, sim_.step_, particle_speed_scale(sim_), comm);
       }
       int iterations = 0;
       for (const auto& r : sim_.solves_this_step_) iterations += r.iterations;
@@ -218,8 +221,12 @@ RunResult TimeLoop::run() {
       std::string extra;
       if (iterations > 0) extra = std::to_string(iterations) + " solver its";
       progress.update(sim_.time_, sim_.step_, dt, extra);
-      last_good = sim_.particles_;
-      last_good_header = sim_.checkpoint_header();
+      // A state inside a fast-motion episode is not saved as good: if the episode ends the
+      // run, the state before it is (fast_motion_watch.hpp).
+      if (!fast_motion.in_episode()) {
+        last_good = sim_.particles_;
+        last_good_header = sim_.checkpoint_header();
+      }
       if (steady) { result.stop_reason = "steady_state"; break; }
     }
   } catch (const InstabilityError& e) {

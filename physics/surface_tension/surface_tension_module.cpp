@@ -193,6 +193,15 @@ double SurfaceTensionModule::max_time_step(const Simulation& sim) const {
   return std::sqrt(sim.material().density * h * h * h / (2 * kPi * sim.material().surface_tension));
 }
 
+double SurfaceTensionModule::particle_speed_scale(const Simulation& sim) const {
+  const auto& ps = sim.particles();
+  double h = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < ps.num_owned(); ++p) h = std::min(h, ps.spacing()[p]);
+  h = sim.comm().min(h);
+  if (!(h > 0) || !std::isfinite(h)) return 0.0;
+  return std::sqrt(kPi * sim.material().surface_tension / (sim.material().density * h));
+}
+
 void SurfaceTensionModule::add_metrics(const Simulation&, Metrics& m) const {
   m.set("mean_curvature", mean_curvature_, "1/length", "mean of kappa over the free-surface particles");
   m.set("curvature_failed_points", double(failed_points_), "",

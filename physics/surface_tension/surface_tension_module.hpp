@@ -17,6 +17,9 @@
 //
 // Step-size limit (max_time_step): surface tension enters explicitly (p_fs of the current
 // configuration), so capillary waves limit the step to dt <= sqrt(rho h^3 / (2 pi gamma)).
+// Speed scale (particle_speed_scale): the phase speed sqrt(gamma k / rho) of the shortest
+// capillary wave the particles resolve, wavelength 2h (k = pi / h), sqrt(pi gamma / (rho h)).
+// A particle faster than that moves as no capillary flow of the particles' own scale does.
 //
 // Parallel runs are refused for now: a fit would see only the particles of its own rank and
 // of the ghost layer (as wide as the neighbour search, a few spacings), while the colour
@@ -46,6 +49,7 @@ class SurfaceTensionModule : public Module {
   void initialise(Simulation& sim) override;
   void run(Stage stage, Simulation& sim) override;
   double max_time_step(const Simulation& sim) const override;
+  double particle_speed_scale(const Simulation& sim) const override;
   void add_metrics(const Simulation& sim, Metrics& metrics) const override;
 
  private:

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -158,6 +159,29 @@ TEST(Restart, ADropOnAPadRestartsBitForBit) {
       << "values that differ between the uninterrupted and the restarted run";
 }
 
+// Runs a case (its parameters edited by `edit` before validation) to its end, output in
+// `dir`: the InstabilityError's message, or empty if the run completed.
+std::string instability_message(const std::string& case_file, const ModuleRegistry& registry,
+                                const std::vector<std::string>& overrides, const std::string& dir,
+                                const std::function<void(Teuchos::ParameterList&)>& edit = {}) {
+  Communicator comm;
+  auto input = params::read_case_file(case_file);
+  const auto valid = case_valid_parameters(registry);
+  params::apply_overrides(input, valid, overrides);
+  if (edit) edit(input);
+  params::validate_and_fill(input, valid, {case_file, ISPG_SOURCE_DIR});
+  Simulation sim(input, comm, registry);
+  RunOutput output(dir, false, 2, comm);
+  RunOptions options;
+  options.progress = "none";
+  try {
+    TimeLoop(sim, output, options).run();
+  } catch (const InstabilityError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // A module that breaks the state on purpose: at step `at_step` it writes NaN into the
 // temperature of one particle, as a diverging solver would.
 class NanInjector : public Module {
@@ -182,23 +206,11 @@ class NanInjector : public Module {
 TEST(Restart, BlowUpStopsWithMessageAndSavesTheLastGoodState) {
   ModuleRegistry registry = module_registry();
   registry.push_back({"nan_injector", "test module", &NanInjector::valid_parameters, &create_module<NanInjector>});
-  Communicator comm;
-  auto input = params::read_case_file(kCase);
-  const auto valid = case_valid_parameters(registry);
-  params::apply_overrides(input, valid, {"output.checkpoint_every=0"});
-  input.sublist("modules").sublist("nan_injector").set("at_step", 3);
-  params::validate_and_fill(input, valid, {kCase, ISPG_SOURCE_DIR});
   const std::string dir = scratch("blow_up");
-  Simulation sim(input, comm, registry);
-  RunOutput output(dir, false, 2, comm);
-  RunOptions options;
-  options.progress = "none";
-  std::string message;
-  try {
-    TimeLoop(sim, output, options).run();
-  } catch (const InstabilityError& e) {
-    message = e.what();
-  }
+  const std::string message =
+      instability_message(kCase, registry, {"output.checkpoint_every=0"}, dir, [](Teuchos::ParameterList& input) {
+        input.sublist("modules").sublist("nan_injector").set("at_step", 3);
+      });
   ASSERT_FALSE(message.empty()) << "the run should have stopped as unstable";
   EXPECT_NE(message.find("temperature"), std::string::npos) << message;
   EXPECT_NE(message.find("step 3"), std::string::npos) << message;
@@ -208,9 +220,88 @@ TEST(Restart, BlowUpStopsWithMessageAndSavesTheLastGoodState) {
   // The last good state (step 2) is on disk as a checkpoint; nothing of step 3 is.
   const auto checkpoints = list_checkpoints(dir + "/checkpoints");
   ASSERT_EQ(checkpoints.size(), 1u);
-  EXPECT_EQ(read_checkpoint_header(checkpoints.front(), comm).step, 2);
+  EXPECT_EQ(read_checkpoint_header(checkpoints.front(), Communicator()).step, 2);
   EXPECT_TRUE(std::filesystem::exists(dir + "/particles/step_000002.h5"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/particles/step_000003.h5"));
+}
+
+// A module that states a particle-scale speed and, from step `at_step` on for `duration`
+// steps, holds one particle's velocity at `factor` times it, then stops it: a burst that
+// the Courant check alone lets through (the periodic diffusion case moves no particle).
+class SpeedKicker : public Module {
+ public:
+  static Teuchos::ParameterList valid_parameters() {
+    Teuchos::ParameterList v;
+    params::add_integer(v, "at_step", 3, "First step after which the particle is fast", 1);
+    params::add_integer(v, "duration", 100, "Steps it stays fast", 1);
+    params::add_real(v, "scale", 1.0e-3, "length/time", "The speed scale the module states", 0.0);
+    params::add_real(v, "factor", 2.0, "", "The particle's speed over the scale", 0.0);
+    return v;
+  }
+  SpeedKicker(const Teuchos::ParameterList& p, Simulation&)
+      : at_step_(p.get<int>("at_step")), duration_(p.get<int>("duration")), scale_(p.get<double>("scale")),
+        factor_(p.get<double>("factor")) {}
+  std::vector<Stage> stages() const override { return {Stage::EndStep}; }
+  void run(Stage, Simulation& sim) override {
+    auto& ps = sim.particles();
+    const long step = sim.step() + 1;
+    if (ps.num_owned() == 0 || !sim.comm().is_root() || step < at_step_) return;
+    ps.velocity()[0] = Vec3(step < at_step_ + duration_ ? factor_ * scale_ : 0.0, 0.0, 0.0);
+  }
+  double particle_speed_scale(const Simulation&) const override { return scale_; }
+
+ private:
+  int at_step_, duration_;
+  double scale_, factor_;
+};
+
+// The periodic diffusion case (10 steps) with a SpeedKicker from step 3 and
+// stability.max_fast_steps = 2.
+std::string run_with_kicker(double factor, int duration, const std::string& dir) {
+  ModuleRegistry registry = module_registry();
+  registry.push_back({"speed_kicker", "test module", &SpeedKicker::valid_parameters, &create_module<SpeedKicker>});
+  return instability_message(kCase, registry, {"output.checkpoint_every=0", "stability.max_fast_steps=2"}, dir,
+                             [&](Teuchos::ParameterList& input) {
+                               auto& kicker = input.sublist("modules").sublist("speed_kicker");
+                               kicker.set("factor", factor);
+                               kicker.set("duration", duration);
+                             });
+}
+
+TEST(Restart, ParticlesFasterThanThePhysicsSpeedScaleForTooLongStopTheRun) {
+  // Courant number of the kicked particle: 2e-3 * dt 0.05 / h 0.083 = 1.2e-3, far below
+  // stability.max_courant. Fast after steps 3, 4 and 5: the third fast step is one more than
+  // max_fast_steps, and the state saved is the one before the episode.
+  const std::string dir = scratch("speed_scale");
+  const std::string message = run_with_kicker(2.0, 100, dir);
+  ASSERT_FALSE(message.empty()) << "the run should have stopped as unstable";
+  EXPECT_NE(message.find("step 5:"), std::string::npos) << message;
+  EXPECT_NE(message.find("since step 3"), std::string::npos) << message;
+  EXPECT_NE(message.find("module speed_kicker"), std::string::npos) << message;
+  EXPECT_NE(message.find("last good state (step 2"), std::string::npos) << message;
+  EXPECT_EQ(read_json_file(dir + "/summary.json").at("status").as_string(), "unstable");
+  // A short episode, or a particle below the scale, lets the run go on to its end.
+  EXPECT_EQ(run_with_kicker(2.0, 2, scratch("speed_scale_short")), "");
+  EXPECT_EQ(run_with_kicker(0.9, 100, scratch("speed_scale_below")), "");
+}
+
+TEST(Restart, SurfaceTensionStatesTheShortestCapillaryWavesSpeed) {
+  // Tutorial 01 with a ratio so small that its first step is fast, and no fast step
+  // allowed: the message
+  // names the surface tension's scale, sqrt(pi gamma / (rho h)) at h = 1/11 mm.
+  if (Communicator().size() > 1) GTEST_SKIP() << "module surface_tension runs on one rank only";
+  const std::string case_file = std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml";
+  const std::string message = instability_message(
+      case_file, module_registry(),
+      {"stability.max_speed_ratio=1e-12", "stability.max_fast_steps=0", "output.checkpoint_every=0"},
+      scratch("capillary_speed"));
+  ASSERT_FALSE(message.empty()) << "the first step should have tripped the check";
+  const auto open = message.find("particle scale (");
+  ASSERT_NE(open, std::string::npos) << message;
+  const double scale = std::stod(message.substr(open + std::string("particle scale (").size()));
+  const double gamma = 4.985e-6, rho = 8.93e-6, h = 1.0 / 11.0;
+  EXPECT_NEAR(scale, std::sqrt(3.14159265358979 * gamma / (rho * h)), 1e-5 * scale) << message;
+  EXPECT_NE(message.find("module surface_tension"), std::string::npos) << message;
 }
 
 }  // namespace
