@@ -75,5 +75,17 @@ TEST(CapShapeMeasure, LatticeCapsAt11PerEdge) {
   }
 }
 
+// The resolution study's finer lattices (tutorial 01 at 16 and 21 per edge): the measure
+// must not lend the caps an error that does not fall with the spacing.
+TEST(CapShapeMeasure, LatticeCapsAt16And21PerEdge) {
+  for (int per_edge : {16, 21})
+    for (double angle : {60.0, 90.0, 120.0}) {
+      const Bias on = mean_errors(angle, per_edge, true);
+      EXPECT_LT(std::abs(on.height), 0.005) << angle << " degrees, " << per_edge << " per edge";
+      EXPECT_LT(std::abs(on.width), 0.005) << angle << " degrees, " << per_edge << " per edge";
+      EXPECT_LT(std::abs(on.angle), 0.5) << angle << " degrees, " << per_edge << " per edge";
+    }
+}
+
 }  // namespace
 }  // namespace ispg
