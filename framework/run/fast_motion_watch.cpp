@@ -17,16 +17,10 @@ ParticleSpeedScale particle_speed_scale(const Simulation& sim) {
   return s;
 }
 
-void FastMotionWatch::observe(const ParticleSet& ps, long step, const ParticleSpeedScale& scale,
-                              const Communicator& comm) {
+void FastMotionWatch::observe(const ParticleSet& ps, long step, const FastestParticle& fastest,
+                              const ParticleSpeedScale& scale) {
   if (!(ratio_ > 0) || !(scale.value > 0)) return;
-  double vmax = 0.0;
-  int fastest = -1;
-  for (int i = 0; i < ps.num_owned(); ++i) {
-    const double v = std::max(ps.velocity()[i].norm(), ps.smoothed_velocity()[i].norm());
-    if (v > vmax) vmax = v, fastest = i;
-  }
-  const double global = comm.max(vmax);
+  const double global = fastest.speed;
   if (!(global > ratio_ * scale.value)) {
     fast_steps_ = 0;
     return;
@@ -40,8 +34,8 @@ void FastMotionWatch::observe(const ParticleSet& ps, long step, const ParticleSp
     << " times the fastest motion the physics drives at the particle scale (" << scale.value << ", module "
     << scale.module << ") for " << fast_steps_ << " checked steps since step " << first_fast_step_
     << ", more than stability.max_fast_steps " << max_steps_ << " (peak " << peak_ << ", now " << global;
-  if (vmax == global && fastest >= 0)
-    s << " at particle " << ps.global_id()[fastest] << ", " << ps.position()[fastest].transpose();
+  if (fastest.local_index >= 0)
+    s << " at particle " << ps.global_id()[fastest.local_index] << ", " << ps.position()[fastest.local_index].transpose();
   s << "): the run has gone violent";
   throw InstabilityError(s.str());
 }

@@ -21,7 +21,6 @@
 namespace ispg {
 
 class Simulation;
-class Communicator;
 
 /// The largest particle-scale speed any module states, and which module; 0 if none does.
 struct ParticleSpeedScale {
@@ -30,6 +29,13 @@ struct ParticleSpeedScale {
 };
 ParticleSpeedScale particle_speed_scale(const Simulation& sim);
 
+/// The largest particle speed over all ranks (the time loop's speed check finds it), and
+/// the fastest particle's index on the rank that owns it (-1 on the others).
+struct FastestParticle {
+  double speed = 0.0;
+  int local_index = -1;
+};
+
 class FastMotionWatch {
  public:
   /// ratio 0 switches the watch off.
@@ -37,8 +43,8 @@ class FastMotionWatch {
       : ratio_(max_speed_ratio), max_steps_(max_fast_steps) {}
 
   /// Called after each checked step; throws InstabilityError when an episode has lasted
-  /// too long (collective: every rank must call it).
-  void observe(const ParticleSet& ps, long step, const ParticleSpeedScale& scale, const Communicator& comm);
+  /// too long (every rank calls it with the same speed, so all throw together).
+  void observe(const ParticleSet& ps, long step, const FastestParticle& fastest, const ParticleSpeedScale& scale);
   /// True while the largest speed is above the limit: the state is not a good one to save.
   bool in_episode() const { return fast_steps_ > 0; }
 

@@ -39,8 +39,9 @@ double seconds_since(Clock::time_point t0) {
 // then the one saved. Measured on a drop on a pad that burst: stopped at step 117 (speed 29),
 // step 116 (speed 3.6) saved; without the check the solve of step 118 failed and the state
 // saved was step 117's, the burst itself.
-void check_speed(const ParticleSet& ps, double max_speed, double max_courant, double dt, long step,
-                 const Communicator& comm) {
+// Returns the fastest particle for the fast-motion watch.
+FastestParticle check_speed(const ParticleSet& ps, double max_speed, double max_courant, double dt, long step,
+                            const Communicator& comm) {
   double vmax = 0.0, courant = 0.0;
   int worst = -1, fastest_per_spacing = -1;
   for (int i = 0; i < ps.num_owned(); ++i) {
@@ -68,6 +69,7 @@ void check_speed(const ParticleSet& ps, double max_speed, double max_courant, do
         << ")";
     throw InstabilityError(s.str());
   }
+  return {global, vmax == global ? worst : -1};
 }
 
 }  // namespace
@@ -194,8 +196,8 @@ RunResult TimeLoop::run() {
 
       if (sim_.step_ % check_every == 0) {
         check_finite_fields(sim_.particles_, sim_.step_, comm);
-        check_speed(sim_.particles_, max_speed, max_courant, dt, sim_.step_, comm);
-        fast_motion.observe(sim_.particles_, sim_.step_, particle_speed_scale(sim_), comm);
+        const FastestParticle fastest = check_speed(sim_.particles_, max_speed, max_courant, dt, sim_.step_, comm);
+        fast_motion.observe(sim_.particles_, sim_.step_, fastest, particle_speed_scale(sim_));
       }
       int iterations = 0;
       for (const auto& r : sim_.solves_this_step_) iterations += r.iterations;

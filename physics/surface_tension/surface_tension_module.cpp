@@ -185,19 +185,20 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
   mean_curvature_ = surface_points_ > 0 ? sim.comm().sum(sum) / surface_points_ : 0.0;
 }
 
-double SurfaceTensionModule::max_time_step(const Simulation& sim) const {
+double SurfaceTensionModule::smallest_spacing(const Simulation& sim) {
   const auto& ps = sim.particles();
   double h = std::numeric_limits<double>::infinity();
   for (int p = 0; p < ps.num_owned(); ++p) h = std::min(h, ps.spacing()[p]);
-  h = sim.comm().min(h);
+  return sim.comm().min(h);
+}
+
+double SurfaceTensionModule::max_time_step(const Simulation& sim) const {
+  const double h = smallest_spacing(sim);
   return std::sqrt(sim.material().density * h * h * h / (2 * kPi * sim.material().surface_tension));
 }
 
 double SurfaceTensionModule::particle_speed_scale(const Simulation& sim) const {
-  const auto& ps = sim.particles();
-  double h = std::numeric_limits<double>::infinity();
-  for (int p = 0; p < ps.num_owned(); ++p) h = std::min(h, ps.spacing()[p]);
-  h = sim.comm().min(h);
+  const double h = smallest_spacing(sim);
   if (!(h > 0) || !std::isfinite(h)) return 0.0;
   return std::sqrt(kPi * sim.material().surface_tension / (sim.material().density * h));
 }

@@ -53,6 +53,8 @@ class SurfaceTensionModule : public Module {
   void add_metrics(const Simulation& sim, Metrics& metrics) const override;
 
  private:
+  /// The smallest particle spacing over all ranks (collective): the shortest capillary wave.
+  static double smallest_spacing(const Simulation& sim);
   double fit_radius_, smoothing_radius_, averaging_radius_;  ///< in spacings
   int degree_;
   bool colour_;            ///< estimator: colour
