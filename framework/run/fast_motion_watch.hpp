@@ -13,7 +13,8 @@
 // edge (radius_scaling: square_root) a first layer near the contact line moved at 6-27
 // mm/ms (the scale 6.07) from step 2209 until the run was stopped by hand at step 2230, at
 // pressures 80-100 times the Laplace pressure, each step within the Courant check
-// (time_loop.cpp). The drops' own flow stays below 0.2 of the scale.
+// (time_loop.cpp). The drops' own flow stays below a third of the scale (0.10-0.33 at 11 per
+// edge, 90 to 150 degrees).
 #include <string>
 
 #include "framework/particles/particle_set.hpp"
