@@ -111,6 +111,13 @@ Teuchos::ParameterList IncompressibleModule::valid_parameters() {
            "particles' kernel number density relative to the starting lattice's (relative_density.hpp says why), so "
            "a fraction beta of the density error is removed per step; 0 = none (the paper's Eq. 24)",
            0.0, 1.0);
+  add_real(v, "volume_setpoint_gain", 0.0, "",
+           "k of the density relaxation's set-point (needs density_relaxation > 0): the interior rows aim at "
+           "rho = 1 + s instead of 1, and each step s grows by k (V - V_0) / V_0, V the particles' Voronoi volume "
+           "(the metric voronoi_volume) and V_0 the sum of their volumes, so that the interior takes up the space "
+           "that the rows without a target (free surface, wall rows) leave unfilled "
+           "(target_divergence says why); 0 = off (s = 0)",
+           0.0, 0.2);
   add_choice(v, "density_measure", "kernel", {"kernel", "voronoi"},
              "The density that density_relaxation and the interior_density metric read: kernel = the kernel number "
              "density relative to a lattice's (relative_density.hpp); voronoi = the particle's volume over that of its "
@@ -211,6 +218,7 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
       surface_viscous_stress_(p.get<bool>("surface_viscous_stress")),
       steady_speed_(p.get<double>("steady_speed")),
       density_relaxation_(p.get<double>("density_relaxation")),
+      setpoint_gain_(p.get<double>("volume_setpoint_gain")),
       voronoi_density_(p.get<std::string>("density_measure") == "voronoi"),
       voronoi_volume_metric_(p.get<bool>("voronoi_volume_metric")),
       volume_constraint_(p.get<std::string>("volume_constraint") == "surface_mesh"),
@@ -259,6 +267,9 @@ IncompressibleModule::IncompressibleModule(const Teuchos::ParameterList& p, Simu
     ghost_phi_ = sim.particles().add_scalar(
         {"ghost_phi", FieldType::Scalar, "pressure", "scratch: phi of the particle's ghost node", false, false});
   }
+  if (setpoint_gain_ > 0 && density_relaxation_ <= 0)
+    throw InputError("modules.incompressible.volume_setpoint_gain moves the target of the density relaxation; "
+                     "set density_relaxation > 0 too");
   if (p.get<double>("wall_row_stabilization") > 0 && p.get<std::string>("wall_rows") != "neumann")
     throw InputError("modules.incompressible.wall_row_stabilization works on the gradient rows of wall_rows: "
                      "neumann; the wall_rows '" + p.get<std::string>("wall_rows") + "' have no such term");
@@ -669,7 +680,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
   std::vector<double> rho;
   std::vector<char> measured(n, 1);
   std::vector<double> cell;
-  if (voronoi_density_ || voronoi_volume_metric_) {
+  if (voronoi_density_ || voronoi_volume_metric_ || setpoint_gain_ > 0) {
     double h_max = 0;
     for (int p = 0; p < n; ++p) h_max = std::max(h_max, ps.spacing()[p]);
     const double reach = 2.0 * sim.comm().max(h_max);
@@ -686,6 +697,21 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     double filled = 0;
     for (int p = 0; p < n; ++p) filled += cell[p] > 0 ? cell[p] : ps.volume()[p];
     voronoi_volume_ = sim.comm().sum(filled);
+    // Why a set-point: the relaxation below reaches the interior rows only. The free-surface
+    // rows (Dirichlet) and the wall rows (Neumann, Eq. 26) have no continuity equation to put
+    // a target in, and the space that opens under the surface layer and between the first
+    // layer's particles as a drop spreads stays open (tutorial 01, 11 per edge: the Voronoi
+    // volume +0.65% to +1.86% over the particles' at 8 ms, the relaxation holding the interior
+    // at rho = 0.999). An integral controller on the whole drop's Voronoi volume moves the
+    // interior's target density until the drop as a whole fills its particles' volume: the
+    // interior is held that much denser, and the pressure that holds it there is what brings
+    // the outer layers in. Measured: benchmarks/results/cap-volume-setpoint-*.txt.
+    if (setpoint_gain_ > 0) {
+      double own = 0;
+      for (int p = 0; p < n; ++p) own += ps.volume()[p];
+      const double excess = voronoi_volume_ / sim.comm().sum(own) - 1.0;
+      density_setpoint_ = std::clamp(density_setpoint_ + setpoint_gain_ * excess, -kMaxSetpoint, kMaxSetpoint);
+    }
   }
   if (voronoi_density_) {
     rho.assign(n, 1.0);
@@ -709,7 +735,7 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     if (!measured[p]) continue;
     sum += ps.volume()[p] * rho[p];
     volume += ps.volume()[p];
-    if (density_relaxation_ > 0) target[p] = density_relaxation_ * (rho[p] - 1.0) / sim.dt();
+    if (density_relaxation_ > 0) target[p] = density_relaxation_ * (rho[p] - 1.0 - density_setpoint_) / sim.dt();
   }
   const double total = sim.comm().sum(volume);
   interior_density_ = total > 0 ? sim.comm().sum(sum) / total : 1.0;
@@ -764,6 +790,8 @@ bool IncompressibleModule::at_steady_state(const Simulation&) const {
 }
 
 void IncompressibleModule::save_state(ModuleState& state) const {
+  // The set-point is the controller's integral: a restart must continue it, not start it anew.
+  if (setpoint_gain_ > 0) state["density_setpoint"] = density_setpoint_;
   if (!conserve_spin_ || !have_initial_spin_) return;
   // The target of the spin removal (spin_removal.hpp): a restart must aim at the run's own
   // start, not at the round-off the removal left at the checkpoint.
@@ -773,6 +801,8 @@ void IncompressibleModule::save_state(ModuleState& state) const {
 }
 
 void IncompressibleModule::load_state(const ModuleState& state) {
+  const auto setpoint = state.find("density_setpoint");
+  if (setpoint_gain_ > 0 && setpoint != state.end()) density_setpoint_ = setpoint->second;
   const auto x = state.find("initial_angular_momentum_x"), y = state.find("initial_angular_momentum_y"),
              z = state.find("initial_angular_momentum_z");
   if (!conserve_spin_ || x == state.end() || y == state.end() || z == state.end()) return;
@@ -806,11 +836,14 @@ void IncompressibleModule::add_metrics(const Simulation& sim, Metrics& m) const 
   m.set("interior_density", interior_density_, "",
         "volume-weighted mean over the interior rows of the kernel number density relative to a lattice's "
         "(relative_density.hpp)");
-  if (voronoi_volume_metric_)  // NaN until the first pressure step has measured it
+  if (voronoi_volume_metric_ || setpoint_gain_ > 0)  // NaN until the first pressure step has measured it
     m.set("voronoi_volume", voronoi_volume_ > 0 ? voronoi_volume_ : std::numeric_limits<double>::quiet_NaN(),
           "length^3",
           "sum of the particles' Voronoi cell volumes (their own volume at the free surface and where the cell is "
           "unbounded), at the last pressure step");
+  if (setpoint_gain_ > 0)
+    m.set("density_setpoint", 1.0 + density_setpoint_, "",
+          "the interior rows' target density 1 + s (volume_setpoint_gain), after the last pressure step");
   m.set("surface_particles", double(surface_count_), "", "particles with a free-surface (Dirichlet) row");
   if (volume_constraint_) {
     m.set("volume_constraint_offset", last_volume_constraint_.offset, "length",

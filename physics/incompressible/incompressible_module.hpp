@@ -71,8 +71,8 @@ class IncompressibleModule : public Module {
   void classify(Simulation& sim);
   /// Adds 2 mu n.grad(v).n to p_fs at the free-surface particles (surface_viscous_stress).
   void add_surface_viscous_stress(Simulation& sim);
-  /// The interior rows' target divergence beta (rho - 1) / dt (density_relaxation; empty
-  /// when beta = 0); sets interior_density_ either way.
+  /// The interior rows' target divergence beta (rho - 1 - s) / dt (density_relaxation; empty
+  /// when beta = 0; s the volume set-point); sets interior_density_ either way.
   std::vector<double> target_divergence(Simulation& sim);
   /// Appends the points' mirror images across the walls (WallsModule::append_mirror_images;
   /// nothing without walls), for the cells the metric, the density measure and the volume
@@ -99,6 +99,12 @@ class IncompressibleModule : public Module {
   bool surface_viscous_stress_;
   double steady_speed_;
   double density_relaxation_;  ///< beta (target_divergence)
+  double setpoint_gain_;       ///< volume_setpoint_gain (target_divergence)
+  double density_setpoint_ = 0;  ///< s: the interior rows aim at rho = 1 + s (checkpointed)
+  /// |s| is held within this: a set-point beyond it is not a spacing error the controller should
+  /// take up but a drop that has lost its particles' arrangement (a burst). Tutorial 01's caps
+  /// reached s = 0.045 at most (60 degrees, 11 per edge, at 1.5 ms; 0.034 at 8 ms).
+  static constexpr double kMaxSetpoint = 0.05;
   bool voronoi_density_;       ///< density_measure: voronoi
   bool voronoi_volume_metric_;
   bool volume_constraint_;    ///< volume_constraint: surface_mesh (volume_constraint.hpp)

@@ -41,6 +41,9 @@ ispg_cli_test(hydrostatic_stabilized_wall_rows "pressure_error_l2 +[0-9.]+e-(09|
   run ${PROJECT_SOURCE_DIR}/tests/verification/hydrostatic.yaml --no-output --progress none
   --set scene.blocks.column.spacing=0.1 --set modules.incompressible.wall_rows=neumann
   --set modules.incompressible.wall_row_stabilization=1)
+ispg_cli_failure(volume_setpoint_without_density_relaxation "set density_relaxation > 0 too"
+  run ${PROJECT_SOURCE_DIR}/tutorials/01_solder_cube_to_cap/case.yaml --set modules.incompressible.density_relaxation=0
+  --set modules.incompressible.volume_setpoint_gain=0.02 --no-output --max-steps 1)
 ispg_cli_failure(wall_row_stabilization_without_gradient_rows "works on the gradient rows of wall_rows: neumann"
   run ${PROJECT_SOURCE_DIR}/tests/verification/hydrostatic.yaml --set modules.incompressible.wall_row_stabilization=1
   --no-output --max-steps 1)

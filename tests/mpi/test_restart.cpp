@@ -203,6 +203,17 @@ class NanInjector : public Module {
   int at_step_;
 };
 
+TEST(Restart, ADropWithAVolumeSetPointRestartsBitForBit) {
+  // The set-point of volume_setpoint_gain is an integral over the run's steps: the restart
+  // must continue it from the checkpoint (IncompressibleModule::save_state).
+  if (Communicator().size() > 1) GTEST_SKIP() << "module surface_tension runs on one rank only";
+  EXPECT_EQ(restart_differences(std::string(ISPG_SOURCE_DIR) + "/tutorials/01_solder_cube_to_cap/case.yaml",
+                                "pad_setpoint", {"time.end_time=0.25", "modules.incompressible.volume_setpoint_gain=0.02"},
+                                20, "pressure"),
+            0)
+      << "values that differ between the uninterrupted and the restarted run";
+}
+
 TEST(Restart, BlowUpStopsWithMessageAndSavesTheLastGoodState) {
   ModuleRegistry registry = module_registry();
   registry.push_back({"nan_injector", "test module", &NanInjector::valid_parameters, &create_module<NanInjector>});
