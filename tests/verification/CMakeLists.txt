@@ -55,11 +55,11 @@ set_tests_properties(verification.cube_to_sphere PROPERTIES COST 380)
 set_tests_properties(verification.static_drop PROPERTIES COST 290)
 set_tests_properties(verification.hydrostatic verification.taylor_green PROPERTIES COST 90)
 
-# The solder cube of tutorial 01 on a pad at five contact angles (cap.py), pending: height,
-# width and angle pass at 60, 90 and 120 degrees, but no angle passes the volume check (the
-# level set reads -0.4% to +1.4% against 0.1%), 120 degrees holds 1.8e-3 of its peak kinetic
-# energy over the last millisecond (1e-3 asked), 30 degrees stops near 89 degrees and 150
-# degrees near 135 (or bursts at 5 ms, depending on round-off) (README: Wall adhesion).
+# The solder cube of tutorial 01 on a pad at five contact angles (cap.py), pending. With the
+# case's volume set-point (11 per edge): 60 degrees passes height, width, angle and volume and
+# holds 1.0003e-3 of its peak kinetic energy over the last millisecond (1e-3 asked); 90 degrees
+# misses the width (-1.51%) and rest (1.3e-3); 120 degrees rest (1.3e-3); 30 degrees does not
+# spread to its angle and 150 degrees stops near 135 (and burst at 7.6 ms) (README: Wall adhesion).
 foreach(angle 30 60 90 120 150)
   add_test(NAME verification.cap_${angle}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cap.py --ispg $<TARGET_FILE:ispg>

@@ -6,11 +6,12 @@ cap computed here from V = (pi/3) R^3 (2 + cos t)(1 - cos t)^2, h = R (1 - cos t
 base diameter 2 R sin t up to 90 degrees, else 2R); the contact angle of the final shape
 (tan(theta/2) = h / r_b, module cap_shape_reference) within 2 degrees of the imposed one;
 the volume within 0.1%: the particles' volumes are constant, so their sum cannot drift, and
-the volume checked is the one inside the cap's level set at the end against the particles'
-(module cap_shape_reference: cap_level_set_volume_error; the Voronoi volume, metric
-voronoi_volume with the cells cut at the pad, is recorded); the drop at rest: the kinetic
-energy averaged over the last eighth of the run below 1e-3 of its largest value. Other
-resolutions: --per-edge (benchmarks/run_cap_sweep.sh runs 11, 16 and 21).
+the volume checked is the space they fill, the Voronoi volume (metric voronoi_volume, the
+cells cut at the pad), averaged over the last eighth of the run, against the particles'
+(the volume inside the cap's level set, cap_level_set_volume_error, is recorded: on lattice
+caps that measure itself reads -1.8% to +0.7%, so it cannot judge 0.1%); the drop at rest:
+the kinetic energy averaged over the last eighth of the run below 1e-3 of its largest value.
+Other resolutions: --per-edge (benchmarks/run_cap_sweep.sh runs 11, 16 and 21).
 """
 import math
 import sys
@@ -55,6 +56,12 @@ def main():
     t_end = history[-1]["time"]
     tail = [row["kinetic_energy"] for row in history if row["time"] >= 7 / 8 * t_end]
     ke_tail = sum(tail) / len(tail)
+    # The Voronoi volume over the same eighth, averaged: from step to step it moves by up to
+    # 0.2% at 11 per edge as particles enter and leave the free surface, where a particle's own
+    # volume counts instead of its cell (60 degrees with volume_setpoint_gain 0.02: 0.9982 to
+    # 1.0023 over 5.9-7.9 ms, 450 to 462 surface particles).
+    voronoi_tail = [row["voronoi_volume"] for row in history if row["time"] >= 7 / 8 * t_end]
+    voronoi_mean = sum(voronoi_tail) / len(voronoi_tail)
     record = run_record(summary)
     record.update(angle=args.angle, per_edge=n, height=height, width=width, contact_angle=theta,
                   cap_height=cap["height"], cap_width=cap["width"],
@@ -62,14 +69,16 @@ def main():
                   level_set_volume_error=metric(summary, "cap_level_set_volume_error"),
                   interior_density=metric(summary, "interior_density"),
                   voronoi_volume_error=metric(summary, "voronoi_volume") / volume - 1,
+                  voronoi_volume_error_last_eighth=voronoi_mean / volume - 1,
                   kinetic_energy_end=ke[-1], kinetic_energy_max=max(ke), kinetic_energy_last_eighth=ke_tail,
                   simulated_time=summary["simulated_time"])
     print("theta %g, %d per edge: height %.5f (cap %.5f, %+.2f%%), width %.5f (cap %.5f, %+.2f%%), angle %.2f, "
-          "level-set volume %+.2f%%, Voronoi volume %+.2f%%, interior density %.3f, KE end/max %.2e, "
-          "KE of the last eighth/max %.2e" % (
+          "level-set volume %+.2f%%, Voronoi volume %+.3f%% (last eighth %+.3f%%), interior density %.3f, "
+          "KE end/max %.2e, KE of the last eighth/max %.2e" % (
               args.angle, n, height, cap["height"], 100 * record["height_error"], width, cap["width"],
               100 * record["width_error"], theta, 100 * record["level_set_volume_error"],
-              100 * record["voronoi_volume_error"], record["interior_density"], ke[-1] / max(ke), ke_tail / max(ke)))
+              100 * record["voronoi_volume_error"], 100 * record["voronoi_volume_error_last_eighth"],
+              record["interior_density"], ke[-1] / max(ke), ke_tail / max(ke)))
     checks = Checks()
     tag = "(%g degrees, %d per edge)" % (args.angle, n)
     checks.at_most("run completed " + tag, 0 if summary["status"] == "completed" else 1, 0)
@@ -77,11 +86,12 @@ def main():
     checks.at_most("|width error| " + tag, abs(record["width_error"]), 0.01)
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
     # The particles' volumes are constant, so their sum cannot drift: the space they fill is
-    # what is checked (the interior density, relative_density.hpp, and the Voronoi volume with
-    # the cells cut at the pad, which reads 2.9% more at 60 degrees: README, Wall adhesion),
-    # are reported only).
-    checks.at_most("|level-set volume - particles' volume| / particles' " + tag,
-                   abs(record["level_set_volume_error"]), 0.001)
+    # what is checked (the level-set volume and the interior density, relative_density.hpp,
+    # are reported only). The Voronoi sum is exact on the starting lattice (2e-16: README,
+    # Volume); with volume_setpoint_gain the run's density relaxation steers it, so this check
+    # shows that the controller holds it, the heights and widths above what that does to the shape.
+    checks.at_most("|Voronoi volume over the last eighth - particles' volume| / particles' " + tag,
+                   abs(record["voronoi_volume_error_last_eighth"]), 0.001)
     checks.at_most("kinetic energy over the last eighth of the run / largest " + tag, ke_tail / max(ke), 1e-3)
     finish(args, "cap_%g" % args.angle, record, checks)
 

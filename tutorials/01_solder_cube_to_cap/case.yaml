@@ -73,6 +73,14 @@ modules:
     # enclosing 7.5% more than the particles' volume. 0.05 removes 5% of the density error
     # per step (README, Wall adhesion: the runs at 0, 0.02 and 0.05).
     density_relaxation: 0.05
+    # The relaxation reaches the interior rows only; the layer under the free surface and the
+    # first layer on the pad spread apart, and the particles came to fill 0.65-1.86% more
+    # space (their Voronoi cells) than their volume at 8 ms. This moves the interior's target
+    # density until the drop as a whole fills its particles' volume (over the last millisecond
+    # within 0.11% at 11 per edge, 0.02% at 16), and with it the caps' angle and width errors
+    # fall from 11 to 16 per edge at 60, 90 and 120 degrees, the heights at 60 and 90
+    # (incompressible_module.cpp, target_divergence; benchmarks/results/cap-volume-setpoint-6732f1e.txt).
+    volume_setpoint_gain: 0.02
     # The paper's gradient form of the pad's pressure rows (Eq. 26). The difference form,
     # the module's default (pressure_poisson.hpp), measured at 60 degrees: height, width,
     # angle, level-set volume +0.51%, +2.52%, 59.03, +1.61% (offset 1 spacing), +0.22%,

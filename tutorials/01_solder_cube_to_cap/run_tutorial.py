@@ -67,6 +67,20 @@ def rest_ratio(folder):
     return sum(tail) / len(tail) / max(k for _, k in rows)
 
 
+def voronoi_excess(folder, volume):
+    """The space the particles fill (the metric voronoi_volume: their Voronoi cells, cut at the
+    pad) averaged over the last eighth of the run, against their volume; None where the run did
+    not measure it. Step to step it moves by up to 0.2% as particles enter and leave the free
+    surface, where a particle's own volume counts instead of its cell."""
+    with open(os.path.join(folder, "history.csv")) as f:
+        rows = [(float(r["time"]), float(r["voronoi_volume"])) for r in csv.DictReader(f) if "voronoi_volume" in r]
+    if not rows:
+        return None
+    end = rows[-1][0]
+    tail = [v for t, v in rows if t >= 7 / 8 * end and math.isfinite(v)]  # NaN before the first measurement
+    return sum(tail) / len(tail) / volume - 1 if tail else None
+
+
 def metric(summary, name):
     return summary["metrics"][name]["value"]
 
@@ -129,18 +143,21 @@ def main():
     print("1 mm^3 solder cube (11 per edge) on a free-slip pad; references: the spherical cap of the cube's volume")
     print("%6s | %8s %8s %8s %14s | %8s %8s %8s %14s | %7s | %6s %6s %9s %9s %9s" % (
         "angle", "height", "cap", "error", "paper ISPG", "width", "cap", "error", "paper ISPG", "angle",
-        "steps", "wall s", "KE rest", "vol drift", "level set"))
+        "steps", "wall s", "KE rest", "Voronoi", "level set"))
     for angle, s, cap, h, w, th, png, folder in rows:
         paper = PAPER_ISPG.get(angle)
         ph = "%.3f (%+.2f%%)" % (paper["height"], 100 * (paper["height"] / cap["height"] - 1)) if paper else "-"
         pw = "%.3f (%+.2f%%)" % (paper["width"], 100 * (paper["width"] / cap["width"] - 1)) if paper else "-"
-        drift = s["volume"]["relative_drift"]
+        excess = voronoi_excess(folder, s["volume"]["initial"])
+        voronoi = "%+8.3f%%" % (100 * excess) if excess is not None else "%9s" % "-"
         level_set = metric(s, "cap_level_set_volume_error")
-        print("%6g | %8.4f %8.4f %+7.2f%% %14s | %8.4f %8.4f %+7.2f%% %14s | %7.2f | %6d %6.0f %9.2e %9.2e %+8.2f%%" % (
+        print("%6g | %8.4f %8.4f %+7.2f%% %14s | %8.4f %8.4f %+7.2f%% %14s | %7.2f | %6d %6.0f %9.2e %s %+8.2f%%" % (
             angle, h, cap["height"], 100 * (h / cap["height"] - 1), ph, w, cap["width"], 100 * (w / cap["width"] - 1),
-            pw, th, s["steps"], s["wall_seconds"], rest_ratio(folder), drift, 100 * level_set))
-    print("KE rest: the kinetic energy over the last eighth of the run / its peak; vol drift: the particles' volume;")
-    print("level set: the volume inside the measured surface against it")
+            pw, th, s["steps"], s["wall_seconds"], rest_ratio(folder), voronoi, 100 * level_set))
+    print("KE rest: the kinetic energy over the last eighth of the run / its peak; Voronoi: the space the particles")
+    print("fill (their Voronoi cells) over the last eighth against their volume (the particles' volumes are")
+    print("constant); level set: the volume inside the measured surface against it (on lattice caps this")
+    print("measure itself reads -1.8% at 60 degrees and +0.7% at 120)")
     for row in rows:
         print("cross-section:", row[6])
 
