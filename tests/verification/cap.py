@@ -87,8 +87,8 @@ def main():
     checks.at_most("|contact angle - imposed| (degrees) " + tag, abs(theta - args.angle), 2.0)
     # The particles' volumes are constant, so their sum cannot drift: the space they fill is
     # what is checked (the level-set volume and the interior density, relative_density.hpp,
-    # are reported only). The Voronoi sum is exact on the starting lattice (2e-16: README,
-    # Volume); with volume_setpoint_gain the run's density relaxation steers it, so this check
+    # are reported only). The Voronoi sum is exact on the starting lattice (a lattice's cells
+    # are h^3 to 1e-9: tests/unit/test_voronoi_cell_volumes.cpp); with volume_setpoint_gain the run's density relaxation steers it, so this check
     # shows that the controller holds it, the heights and widths above what that does to the shape.
     checks.at_most("|Voronoi volume over the last eighth - particles' volume| / particles' " + tag,
                    abs(record["voronoi_volume_error_last_eighth"]), 0.001)
