@@ -244,7 +244,20 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
     for (int p = 0; p < n; ++p) out.mean_curvature[p] = valid[p] ? kappa[p] : fill[p];
   }
   if (settings_.layer_weight > 0) {
-    const std::vector<double> layer = layer_curvature(in.position, normal, offset, valid, n, settings_.layer_radius);
+    std::vector<double> layer;
+    if (settings_.layer_wall_images && !in.wetting_walls.empty()) {
+      // The layer and its mirror images across the wetting walls (every point, own and ghost).
+      std::vector<Vec3> x = in.position, layer_normal = normal;
+      std::vector<double> layer_offset = offset;
+      std::vector<char> layer_valid = valid;
+      std::vector<const Wall*> walls;
+      for (const WettingWall& w : in.wetting_walls) walls.push_back(w.wall);
+      append_layer_wall_images(x, layer_normal, layer_offset, layer_valid, walls, settings_.layer_radius);
+      layer = layer_curvature(x, layer_normal, layer_offset, layer_valid, n, settings_.layer_radius,
+                              settings_.layer_form);
+    } else {
+      layer = layer_curvature(in.position, normal, offset, valid, n, settings_.layer_radius, settings_.layer_form);
+    }
     for (int p = 0; p < n; ++p) out.mean_curvature[p] += settings_.layer_weight * layer[p];
   }
   for (int p = 0; p < n; ++p) out.failed_points += !valid[p];

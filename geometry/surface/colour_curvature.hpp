@@ -36,6 +36,7 @@
 
 #include "framework/kernels/kernel.hpp"
 #include "geometry/surface/curvature_averaging.hpp"
+#include "geometry/surface/layer_curvature.hpp"
 #include "geometry/surface/surface_curvature.hpp"
 
 namespace ispg {
@@ -59,6 +60,10 @@ struct ColourCurvatureSettings {
   /// level set (layer_curvature.hpp), over layer_radius (a length), to the result.
   double layer_weight = 0.0;
   double layer_radius = 0.0;
+  LayerCurvatureForm layer_form = LayerCurvatureForm::mean;  ///< layer_curvature.hpp
+  /// The layer's neighbourhoods completed by its mirror images across the wetting walls
+  /// (layer_curvature.hpp: append_layer_wall_images).
+  bool layer_wall_images = false;
   /// A point where C is below this (well outside the level set: a particle ahead of the
   /// body, narrower than the support) gets no estimate of its own; the averaging gives it
   /// its neighbours' (colour_curvature.cpp). 0: off.

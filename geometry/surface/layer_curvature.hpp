@@ -40,16 +40,45 @@
 // from 12 to 14 ms). A first-order low-pass of the term in time (tau 0.1 ms) made it worse:
 // 5.6e-3 and h +0.79% at 4.9 ms against 2.2e-3 and +0.03%
 // (benchmarks/results/cap-11-per-edge-spin-removal-3a4dcb8.txt).
+//
+// The mean above reads the Laplacian only where the neighbours surround the particle. Where
+// they lie on one side (the layer ends at a wall: the contact line and the particles next to
+// it), the weighted mean of the offsets is their slope times the neighbours' mean tangential
+// position, first order in the spacing, and the term reads that slope as curvature. Measured
+// on the 8 ms states of tutorial 01 (11 per edge): of the surface particles whose dbar - d
+// exceeded 0.2 spacings (up to 0.85), 16 of 19 at 120 degrees, 11 of 15 at 90 and 30 of 55 at
+// 60 were in the first layer on the pad. LayerCurvatureForm::slope_free fits
+//   d_j - d_p = g . rho_j + c |rho_j|^2
+// by weighted least squares (rho_j the tangential position, the weights above) and takes
+// kappa' = 4 c: the same value for a surrounded particle whose offsets are a paraboloid, and
+// the slope g taken out where the neighbourhood is one-sided. A particle whose neighbours do
+// not fix g and c (fewer than three, or all on a line) gets 0.
 #include <vector>
 
 #include "framework/core/types.hpp"
 
 namespace ispg {
 
+class Wall;
+
+enum class LayerCurvatureForm {
+  mean,       ///< 4 (dbar - d) / <rho^2>
+  slope_free  ///< 4 c of the least-squares fit g . rho + c |rho|^2
+};
+
+/// Where the layer ends at a wall, its neighbourhood can be completed by the layer's mirror
+/// image across the wall (the offsets continued evenly: the particles' layer meets the wall
+/// as the level set does). Appends to the four arrays the image of every valid point nearer
+/// than `radius` to one of `walls` (its nearest plane; a point may have images in several
+/// walls), normals reflected, offsets and validity kept.
+void append_layer_wall_images(std::vector<Vec3>& x, std::vector<Vec3>& normal, std::vector<double>& offset,
+                              std::vector<char>& valid, const std::vector<const Wall*>& walls, double radius);
+
 /// kappa' at points [0, num_evaluated) of x (all points serve as neighbours); points with
 /// valid[p] == 0 get 0 and are nobody's neighbour.
 std::vector<double> layer_curvature(const std::vector<Vec3>& x, const std::vector<Vec3>& normal,
                                     const std::vector<double>& offset, const std::vector<char>& valid,
-                                    int num_evaluated, double radius);
+                                    int num_evaluated, double radius,
+                                    LayerCurvatureForm form = LayerCurvatureForm::mean);
 
 }  // namespace ispg

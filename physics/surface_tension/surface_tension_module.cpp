@@ -57,6 +57,18 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
            "level set (geometry/surface/layer_curvature.hpp, over 2.1 spacings), the particle-scale part the "
            "smoothing removes; 0 = none",
            0.0, 1.0);
+  add_choice(v, "layer_curvature_form", "mean", {"mean", "slope_free"},
+             "layer_curvature's estimate of the layer's Laplacian (geometry/surface/layer_curvature.hpp): mean = "
+             "4 (dbar - d) / <rho^2>; slope_free = 4 c of the least-squares fit g . rho + c |rho|^2 of the "
+             "neighbours' offsets, which does not read the slope of the offsets as curvature where the layer "
+             "ends at a wall");
+  add_real(v, "layer_curvature_radius", 2.1, "spacing",
+           "layer_curvature: the radius of the neighbourhood its mean offset is taken over (weights "
+           "(1 - (r / R)^2)^2; layer_curvature.hpp)", 1.5, 5.0);
+  add_boolean(v, "layer_curvature_wall_images", false,
+              "layer_curvature: complete the neighbourhoods of the surface particles near a wetting wall by the "
+              "layer's mirror image across it, offsets continued evenly (layer_curvature.hpp); false: the layer "
+              "ends at the wall");
   // Why a reference, and what the layer weight's scaling did: curvature_lengths.hpp.
   add_real(v, "reference_spacing", 0.0, "length",
            "The spacing the radii above are counted in: 0 = the particles' own, so the smoothing shrinks as the "
@@ -84,6 +96,10 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
       diffusion_correction_(p.get<bool>("diffusion_correction")),
       diffusion_low_pass_(p.get<std::string>("diffusion_correction_form") == "low_pass"),
       layer_curvature_(p.get<double>("layer_curvature")),
+      layer_form_(p.get<std::string>("layer_curvature_form") == "slope_free" ? LayerCurvatureForm::slope_free
+                                                                              : LayerCurvatureForm::mean),
+      layer_wall_images_(p.get<bool>("layer_curvature_wall_images")),
+      layer_radius_(p.get<double>("layer_curvature_radius")),
       lengths_{p.get<double>("reference_spacing"), p.get<std::string>("layer_curvature_scaling") == "spacing",
                p.get<std::string>("radius_scaling") == "square_root"},
       fields_(FlowFields::add_to(sim.particles())) {
@@ -161,7 +177,9 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
     settings.diffusion_correction = diffusion_correction_;
     settings.diffusion_form = diffusion_low_pass_ ? DiffusionUndo::LowPass : DiffusionUndo::Unsharp;
     settings.layer_weight = lengths_.layer_weight(layer_curvature_, h);
-    settings.layer_radius = kLayerRadius * h;
+    settings.layer_radius = layer_radius_ * h;
+    settings.layer_form = layer_form_;
+    settings.layer_wall_images = layer_wall_images_;
     c = ColourCurvature(settings).estimate(points);
   } else if (h > 0) {
     c = JetCurvature(JetCurvatureSettings{lengths_.length(fit_radius_, h), degree_, lengths_.length(smoothing_radius_, h),

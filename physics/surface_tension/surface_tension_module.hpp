@@ -31,6 +31,7 @@
 
 #include "framework/modules/module.hpp"
 #include "framework/particles/particle_set.hpp"
+#include "geometry/surface/layer_curvature.hpp"
 #include "geometry/surface/surface_curvature.hpp"
 #include "physics/incompressible/flow_fields.hpp"
 #include "physics/surface_tension/curvature_lengths.hpp"
@@ -62,10 +63,13 @@ class SurfaceTensionModule : public Module {
   bool diffusion_correction_;
   bool diffusion_low_pass_;  ///< diffusion_correction_form: low_pass
   double layer_curvature_;
+  LayerCurvatureForm layer_form_;
+  bool layer_wall_images_;  ///< layer_curvature_wall_images
+  /// Radius of the layer curvature's neighbourhood, in spacings (layer_curvature_radius): at
+  /// 2.1 the nearest and the diagonal neighbours of a lattice face (h, sqrt(2) h) weigh in,
+  /// the next ones (2 h) barely.
+  double layer_radius_;
   CurvatureLengths lengths_;  ///< the radii's lengths and the layer weight at a spacing
-  /// Radius of the layer curvature's neighbourhood, in spacings: the nearest and the
-  /// diagonal neighbours of a lattice face (h, sqrt(2) h) weigh in, the next ones (2 h) barely.
-  static constexpr double kLayerRadius = 2.1;
   FlowFields fields_;
   ScalarFieldId curvature_;
   const WallAdhesionModule* adhesion_ = nullptr;  ///< the contact angles' walls, if the case has them
