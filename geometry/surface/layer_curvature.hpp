@@ -52,7 +52,13 @@
 // by weighted least squares (rho_j the tangential position, the weights above) and takes
 // kappa' = 4 c: the same value for a surrounded particle whose offsets are a paraboloid, and
 // the slope g taken out where the neighbourhood is one-sided. A particle whose neighbours do
-// not fix g and c (fewer than three, or all on a line) gets 0.
+// not fix g and c (fewer than three, or all on a line) gets 0. Measured on tutorial 01 (11 per
+// edge, 8 ms; height, width, angle, kinetic energy over the last millisecond / its peak): 60
+// degrees -0.75%, -0.22%, 59.74, 5.8e-4 (the mean form +0.51%, -0.18%, 60.34, 1.0e-3); 90
+// degrees +1.74%, -2.35%, 92.35, 5.0e-4 (+0.85%, -1.52%, 91.36, 1.3e-3); 120 degrees +0.04%,
+// +0.47%, 119.61, 1.1e-3 (-0.24%, +0.41%, 119.52, 1.35e-3). The mean's reading of the slope
+// holds the 90-degree cap's base out, so the mean stays the default
+// (benchmarks/results/cap-11-per-edge-layer-term-and-rest-816e3ac.txt).
 #include <vector>
 
 #include "framework/core/types.hpp"
@@ -70,7 +76,9 @@ enum class LayerCurvatureForm {
 /// image across the wall (the offsets continued evenly: the particles' layer meets the wall
 /// as the level set does). Appends to the four arrays the image of every valid point nearer
 /// than `radius` to one of `walls` (its nearest plane; a point may have images in several
-/// walls), normals reflected, offsets and validity kept.
+/// walls), normals reflected, offsets and validity kept. Measured on tutorial 01 (11 per edge,
+/// 8 ms): with the mean form 90 degrees h +1.47%, w -1.88%; with slope_free 90 degrees +0.88%,
+/// -1.69%, 120 degrees -0.28%, +0.49%, and 60 degrees burst at 5.73 ms (off by default).
 void append_layer_wall_images(std::vector<Vec3>& x, std::vector<Vec3>& normal, std::vector<double>& offset,
                               std::vector<char>& valid, const std::vector<const Wall*>& walls, double radius);
 
