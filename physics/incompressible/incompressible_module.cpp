@@ -707,9 +707,13 @@ std::vector<double> IncompressibleModule::target_divergence(Simulation& sim) {
     // interior is held that much denser, and the pressure that holds it there is what brings
     // the outer layers in. Measured: benchmarks/results/cap-volume-setpoint-*.txt.
     if (setpoint_gain_ > 0) {
-      double own = 0;
-      for (int p = 0; p < n; ++p) own += ps.volume()[p];
-      const double excess = voronoi_volume_ / sim.comm().sum(own) - 1.0;
+      // V_0 once: the particles' volumes are constant and none is created or removed.
+      if (!(particle_volume_ > 0)) {
+        double own = 0;
+        for (int p = 0; p < n; ++p) own += ps.volume()[p];
+        particle_volume_ = sim.comm().sum(own);
+      }
+      const double excess = voronoi_volume_ / particle_volume_ - 1.0;
       density_setpoint_ = std::clamp(density_setpoint_ + setpoint_gain_ * excess, -kMaxSetpoint, kMaxSetpoint);
     }
   }

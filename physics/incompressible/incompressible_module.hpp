@@ -101,6 +101,7 @@ class IncompressibleModule : public Module {
   double density_relaxation_;  ///< beta (target_divergence)
   double setpoint_gain_;       ///< volume_setpoint_gain (target_divergence)
   double density_setpoint_ = 0;  ///< s: the interior rows aim at rho = 1 + s (checkpointed)
+  double particle_volume_ = 0;   ///< V_0 of the set-point, the particles' volume (taken at its first step)
   /// |s| is held within this: a set-point beyond it is not a spacing error the controller should
   /// take up but a drop that has lost its particles' arrangement (a burst). Tutorial 01's caps
   /// reached s = 0.045 at most (60 degrees, 11 per edge, at 1.5 ms; 0.034 at 8 ms).

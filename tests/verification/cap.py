@@ -20,6 +20,13 @@ from verification_lib import Checks, finish, metric, run, run_record
 import argparse
 
 
+def last_eighth_mean(history, key):
+    """The mean of a history.csv column over the last eighth of the run."""
+    t_end = history[-1]["time"]
+    tail = [row[key] for row in history if row["time"] >= 7 / 8 * t_end]
+    return sum(tail) / len(tail)
+
+
 def spherical_cap(volume, theta_deg):
     t = math.radians(theta_deg)
     c = math.cos(t)
@@ -53,15 +60,12 @@ def main():
     # 01's 8), averaged. Its last value alone swings by a factor of two or three from step
     # to step there (60 degrees, 11 per edge: 5.3e-4 to 1.30e-3 of the peak over 7-8 ms,
     # mean 9.3e-4), so two builds that differ only in round-off ended at 5.2e-4 and 1.15e-3.
-    t_end = history[-1]["time"]
-    tail = [row["kinetic_energy"] for row in history if row["time"] >= 7 / 8 * t_end]
-    ke_tail = sum(tail) / len(tail)
+    ke_tail = last_eighth_mean(history, "kinetic_energy")
     # The Voronoi volume over the same eighth, averaged: from step to step it moves by up to
     # 0.2% at 11 per edge as particles enter and leave the free surface, where a particle's own
     # volume counts instead of its cell (60 degrees with volume_setpoint_gain 0.02: 0.9982 to
     # 1.0023 over 5.9-7.9 ms, 450 to 462 surface particles).
-    voronoi_tail = [row["voronoi_volume"] for row in history if row["time"] >= 7 / 8 * t_end]
-    voronoi_mean = sum(voronoi_tail) / len(voronoi_tail)
+    voronoi_mean = last_eighth_mean(history, "voronoi_volume")
     record = run_record(summary)
     record.update(angle=args.angle, per_edge=n, height=height, width=width, contact_angle=theta,
                   cap_height=cap["height"], cap_width=cap["width"],

@@ -56,15 +56,23 @@ def run(ispg, out, angle, extra):
         return folder, json.load(f)
 
 
+def last_eighth(folder, key):
+    """The values of a history.csv column over the last eighth of the run (finite ones: the
+    Voronoi volume is NaN before its first measurement), and the column's largest value."""
+    with open(os.path.join(folder, "history.csv")) as f:
+        rows = [(float(r["time"]), float(r[key])) for r in csv.DictReader(f) if key in r]
+    if not rows:
+        return [], None
+    end = rows[-1][0]
+    return [v for t, v in rows if t >= 7 / 8 * end and math.isfinite(v)], max(v for _, v in rows)
+
+
 def rest_ratio(folder):
     """The kinetic energy averaged over the last eighth of the run against its largest value
     (history.csv): how near the drop is to rest. Its last value alone swings by a factor of
     two or three from step to step."""
-    with open(os.path.join(folder, "history.csv")) as f:
-        rows = [(float(r["time"]), float(r["kinetic_energy"])) for r in csv.DictReader(f)]
-    end = rows[-1][0]
-    tail = [k for t, k in rows if t >= 7 / 8 * end]
-    return sum(tail) / len(tail) / max(k for _, k in rows)
+    tail, peak = last_eighth(folder, "kinetic_energy")
+    return sum(tail) / len(tail) / peak
 
 
 def voronoi_excess(folder, volume):
@@ -72,12 +80,7 @@ def voronoi_excess(folder, volume):
     pad) averaged over the last eighth of the run, against their volume; None where the run did
     not measure it. Step to step it moves by up to 0.2% as particles enter and leave the free
     surface, where a particle's own volume counts instead of its cell."""
-    with open(os.path.join(folder, "history.csv")) as f:
-        rows = [(float(r["time"]), float(r["voronoi_volume"])) for r in csv.DictReader(f) if "voronoi_volume" in r]
-    if not rows:
-        return None
-    end = rows[-1][0]
-    tail = [v for t, v in rows if t >= 7 / 8 * end and math.isfinite(v)]  # NaN before the first measurement
+    tail, _ = last_eighth(folder, "voronoi_volume")
     return sum(tail) / len(tail) / volume - 1 if tail else None
 
 
