@@ -54,8 +54,8 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
   // sets 0.02, which holds the caps' sub-support shape (layer_curvature.hpp lists the runs).
   add_real(v, "layer_curvature", 0.0, "",
            "colour: add this fraction of the curvature of the layer of free-surface particles relative to the "
-           "level set (geometry/surface/layer_curvature.hpp, over 2.1 spacings), the particle-scale part the "
-           "smoothing removes; 0 = none",
+           "level set (geometry/surface/layer_curvature.hpp, over layer_curvature_radius), the particle-scale part "
+           "the smoothing removes; 0 = none",
            0.0, 1.0);
   add_choice(v, "layer_curvature_form", "mean", {"mean", "slope_free"},
              "layer_curvature's estimate of the layer's Laplacian (geometry/surface/layer_curvature.hpp): mean = "
