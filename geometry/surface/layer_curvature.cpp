@@ -48,8 +48,8 @@ std::vector<double> layer_curvature(const std::vector<Vec3>& x, const std::vecto
   const NeighbourList near = find_neighbours(cells, x.data(), n, SearchSupport::sphere(R));
   for (int p = 0; p < n; ++p) {
     if (!valid[p]) continue;
-    Vec3 t1, t2;
-    tangent_basis(normal[p], t1, t2);
+    Vec3 t1 = Vec3::Zero(), t2 = Vec3::Zero();
+    if (form == LayerCurvatureForm::slope_free) tangent_basis(normal[p], t1, t2);
     double weight = 0, mean_offset = 0, moment = 0;
     Eigen::Matrix3d fit = Eigen::Matrix3d::Zero();  // normal equations of (g1, g2, c)
     Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
