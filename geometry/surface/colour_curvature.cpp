@@ -254,9 +254,10 @@ SurfaceCurvature ColourCurvature::estimate(const SurfacePoints& in) const {
       for (const WettingWall& w : in.wetting_walls) walls.push_back(w.wall);
       append_layer_wall_images(x, layer_normal, layer_offset, layer_valid, walls, settings_.layer_radius);
       layer = layer_curvature(x, layer_normal, layer_offset, layer_valid, n, settings_.layer_radius,
-                              settings_.layer_form);
+                              settings_.layer_form, settings_.layer_offset_limit);
     } else {
-      layer = layer_curvature(in.position, normal, offset, valid, n, settings_.layer_radius, settings_.layer_form);
+      layer = layer_curvature(in.position, normal, offset, valid, n, settings_.layer_radius, settings_.layer_form,
+                              settings_.layer_offset_limit);
     }
     for (int p = 0; p < n; ++p) out.mean_curvature[p] += settings_.layer_weight * layer[p];
   }

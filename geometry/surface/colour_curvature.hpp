@@ -64,6 +64,9 @@ struct ColourCurvatureSettings {
   /// The layer's neighbourhoods completed by its mirror images across the wetting walls
   /// (layer_curvature.hpp: append_layer_wall_images).
   bool layer_wall_images = false;
+  /// > 0, a length: the layer term held within what a particle this far out of its
+  /// neighbours' mean offset reads (layer_curvature.hpp: a limit); 0: no limit.
+  double layer_offset_limit = 0.0;
   /// A point where C is below this (well outside the level set: a particle ahead of the
   /// body, narrower than the support) gets no estimate of its own; the averaging gives it
   /// its neighbours' (colour_curvature.cpp). 0: off.

@@ -1,7 +1,9 @@
 #include "geometry/surface/layer_curvature.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/neighbours/cell_list.hpp"
 #include "framework/neighbours/neighbour_search.hpp"
@@ -41,7 +43,7 @@ void append_layer_wall_images(std::vector<Vec3>& x, std::vector<Vec3>& normal, s
 
 std::vector<double> layer_curvature(const std::vector<Vec3>& x, const std::vector<Vec3>& normal,
                                     const std::vector<double>& offset, const std::vector<char>& valid, int n,
-                                    double R, LayerCurvatureForm form) {
+                                    double R, LayerCurvatureForm form, double offset_limit) {
   std::vector<double> out(n, 0.0);
   if (x.empty() || n == 0) return out;
   const CellList cells(x.data(), static_cast<int>(x.size()), Vec3::Constant(R));
@@ -71,18 +73,20 @@ std::vector<double> layer_curvature(const std::vector<Vec3>& x, const std::vecto
       }
     }
     if (!(weight > 0) || !(moment > 0)) continue;  // a lone particle: no layer to compare with
+    const double l2 = moment / weight;
+    // The largest term: that of a particle offset_limit out of its neighbours' mean.
+    const double largest = offset_limit > 0 ? 4 * offset_limit / l2 : std::numeric_limits<double>::infinity();
     if (form == LayerCurvatureForm::mean) {
-      out[p] = 4 * (mean_offset / weight - offset[p]) / (moment / weight);
+      out[p] = std::clamp(4 * (mean_offset / weight - offset[p]) / l2, -largest, largest);
       continue;
     }
     // Scaled so that the three unknowns weigh alike (rho ~ the spacing, |rho|^2 its square).
-    const double l2 = moment / weight;
     const Eigen::Vector3d scale(1 / std::sqrt(l2), 1 / std::sqrt(l2), 1 / l2);
     const Eigen::Matrix3d scaled = scale.asDiagonal() * fit * scale.asDiagonal();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scaled);
     if (!(eigen.eigenvalues()(0) > 1e-3 * eigen.eigenvalues()(2))) continue;  // g and c not fixed
     const Eigen::Vector3d solution = scale.asDiagonal() * scaled.ldlt().solve(scale.asDiagonal() * rhs);
-    out[p] = 4 * solution(2);
+    out[p] = std::clamp(4 * solution(2), -largest, largest);
   }
   return out;
 }

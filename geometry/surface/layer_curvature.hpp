@@ -59,6 +59,14 @@
 // +0.47%, 119.61, 1.1e-3 (-0.24%, +0.41%, 119.52, 1.35e-3). The mean's reading of the slope
 // holds the 90-degree cap's base out, so the mean stays the default
 // (benchmarks/results/cap-11-per-edge-layer-term-and-rest-816e3ac.txt).
+//
+// A limit. The layer term's flow keeps the caps of tutorial 01 from coming to rest (kinetic
+// energy 1.3e-3 of its peak at 120 degrees, 11 per edge; 4.3e-4 continued without the term).
+// Most of it comes from the few particles far out of their neighbours' mean offset (at 120
+// degrees 19 beyond 0.2 spacings, 90 beyond 0.1, of about 500): the layer's end at the pad
+// and particles that have just entered the surface set. Continued from the 8 ms state, holding
+// |dbar - d| within 0.1 and 0.05 spacings took the kinetic energy to 8.7e-4 and 6.0e-4
+// (benchmarks/results/cap-11-per-edge-layer-limit-*.txt has the runs from the start).
 #include <vector>
 
 #include "framework/core/types.hpp"
@@ -83,10 +91,12 @@ void append_layer_wall_images(std::vector<Vec3>& x, std::vector<Vec3>& normal, s
                               std::vector<char>& valid, const std::vector<const Wall*>& walls, double radius);
 
 /// kappa' at points [0, num_evaluated) of x (all points serve as neighbours); points with
-/// valid[p] == 0 get 0 and are nobody's neighbour.
+/// valid[p] == 0 get 0 and are nobody's neighbour. offset_limit > 0 (a length): kappa' is held
+/// within +-4 offset_limit / <rho^2>, what a particle that far out of its neighbours' mean reads
+/// (the header: a limit).
 std::vector<double> layer_curvature(const std::vector<Vec3>& x, const std::vector<Vec3>& normal,
                                     const std::vector<double>& offset, const std::vector<char>& valid,
                                     int num_evaluated, double radius,
-                                    LayerCurvatureForm form = LayerCurvatureForm::mean);
+                                    LayerCurvatureForm form = LayerCurvatureForm::mean, double offset_limit = 0.0);
 
 }  // namespace ispg

@@ -65,6 +65,9 @@ Teuchos::ParameterList SurfaceTensionModule::valid_parameters() {
   add_real(v, "layer_curvature_radius", 2.1, "spacing",
            "layer_curvature: the radius of the neighbourhood its mean offset is taken over (weights "
            "(1 - (r / R)^2)^2; layer_curvature.hpp)", 1.5, 5.0);
+  add_real(v, "layer_curvature_limit", 0.0, "spacing",
+           "layer_curvature: hold the term within what a particle this far out of its neighbours' mean offset "
+           "reads (layer_curvature.hpp: a limit); 0 = no limit", 0.0, 1.0);
   add_boolean(v, "layer_curvature_wall_images", false,
               "layer_curvature: complete the neighbourhoods of the surface particles near a wetting wall by the "
               "layer's mirror image across it, offsets continued evenly (layer_curvature.hpp); false: the layer "
@@ -100,6 +103,7 @@ SurfaceTensionModule::SurfaceTensionModule(const Teuchos::ParameterList& p, Simu
                                                                               : LayerCurvatureForm::mean),
       layer_wall_images_(p.get<bool>("layer_curvature_wall_images")),
       layer_radius_(p.get<double>("layer_curvature_radius")),
+      layer_limit_(p.get<double>("layer_curvature_limit")),
       lengths_{p.get<double>("reference_spacing"), p.get<std::string>("layer_curvature_scaling") == "spacing",
                p.get<std::string>("radius_scaling") == "square_root"},
       fields_(FlowFields::add_to(sim.particles())) {
@@ -180,6 +184,7 @@ void SurfaceTensionModule::run(Stage, Simulation& sim) {
     settings.layer_radius = layer_radius_ * h;
     settings.layer_form = layer_form_;
     settings.layer_wall_images = layer_wall_images_;
+    settings.layer_offset_limit = layer_limit_ * h;
     c = ColourCurvature(settings).estimate(points);
   } else if (h > 0) {
     c = JetCurvature(JetCurvatureSettings{lengths_.length(fit_radius_, h), degree_, lengths_.length(smoothing_radius_, h),

@@ -69,6 +69,7 @@ class SurfaceTensionModule : public Module {
   /// 2.1 the nearest and the diagonal neighbours of a lattice face (h, sqrt(2) h) weigh in,
   /// the next ones (2 h) barely.
   double layer_radius_;
+  double layer_limit_;  ///< layer_curvature_limit, in spacings
   CurvatureLengths lengths_;  ///< the radii's lengths and the layer weight at a spacing
   FlowFields fields_;
   ScalarFieldId curvature_;

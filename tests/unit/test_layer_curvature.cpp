@@ -90,6 +90,28 @@ TEST(LayerCurvature, SlopeFreeFormReadsTheCosineLikeTheMean) {
   EXPECT_LT(worst, 0.05 * A * k * k);
 }
 
+TEST(LayerCurvature, ALimitHoldsAFarRaisedParticleAndLeavesAGentleLayer) {
+  const double h = 0.1, limit = 0.05 * h;
+  const auto bump = [&](const Vec3& x) { return x.norm() < 1e-9 ? 0.2 * h : 0.0; };
+  const Layer raised = plane_layer(h, 4, bump);
+  const int centre = static_cast<int>(raised.x.size()) / 2;
+  const int n = static_cast<int>(raised.x.size());
+  for (LayerCurvatureForm form : {LayerCurvatureForm::mean, LayerCurvatureForm::slope_free}) {
+    const auto free = layer_curvature(raised.x, raised.normal, raised.offset, raised.valid, n, 2.1 * h, form);
+    const auto held = layer_curvature(raised.x, raised.normal, raised.offset, raised.valid, n, 2.1 * h, form, limit);
+    EXPECT_GT(held[centre], 0.0);
+    EXPECT_LT(held[centre], 0.5 * free[centre]);  // 0.2 h out, held to what 0.05 h reads
+  }
+  // A cosine layer whose particles stand at most 0.01 h out of their neighbours' mean.
+  const double A = 0.01 * h, k = 2 * kPi / (16 * h);
+  const Layer gentle = plane_layer(h, 12, [&](const Vec3& x) { return A * std::cos(k * x.x()); });
+  const int m = static_cast<int>(gentle.x.size());
+  const auto free = layer_curvature(gentle.x, gentle.normal, gentle.offset, gentle.valid, m, 2.1 * h);
+  const auto held = layer_curvature(gentle.x, gentle.normal, gentle.offset, gentle.valid, m, 2.1 * h,
+                                    LayerCurvatureForm::mean, limit);
+  for (int p = 0; p < m; ++p) EXPECT_EQ(held[p], free[p]);
+}
+
 // A layer that ends at x = 0 (as it does at a wall): the particles of the first columns see
 // their neighbours on one side only.
 TEST(LayerCurvature, SlopeFreeFormDoesNotReadASlopeAsCurvatureWhereTheLayerEnds) {
